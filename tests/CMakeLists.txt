@@ -17,4 +17,23 @@ foreach(src IN LISTS azimuth_test_sources)
   add_test(NAME ${name} COMMAND ${name})
 endforeach()
 
+# The SIMD kernel test again for wider instruction sets (batch width follows the compile target):
+# AVX2 + FMA and AVX-512, where the compiler has the flags; each skips itself at run time on a
+# CPU without the instruction set.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-mavx2 -mfma" azimuth_has_avx2)
+check_cxx_compiler_flag("-mavx512f -mavx512cd -mavx512dq -mavx512bw -mavx512vl" azimuth_has_avx512)
+set(azimuth_isa_avx2 -mavx2 -mfma)
+set(azimuth_isa_avx512 -mavx2 -mfma -mavx512f -mavx512cd -mavx512dq -mavx512bw -mavx512vl)
+foreach(isa IN ITEMS avx2 avx512)
+  if(azimuth_has_${isa})
+    set(name test_vpm_kernels_${isa})
+    add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/test_vpm_kernels.cpp)
+    target_link_libraries(${name} PRIVATE azimuth::azimuth azimuth_warnings azimuth_catch_main
+                                          Catch2::Catch2)
+    target_compile_options(${name} PRIVATE ${azimuth_isa_${isa}})
+    add_test(NAME ${name} COMMAND ${name})
+  endif()
+endforeach()
+
 add_subdirectory(packaging)

@@ -14,6 +14,27 @@ namespace {
 
 using namespace azimuth::vpm;
 
+/// Whether this CPU runs the instruction set the file was compiled for (the file is also built
+/// with -mavx2 / -mavx512*, see CMakeLists.txt; those builds skip themselves elsewhere).
+bool isa_available() {
+#if defined(__GNUC__) && defined(__AVX512F__)
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+         __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
+#elif defined(__GNUC__) && defined(__AVX2__)
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#else
+  return true;
+#endif
+}
+
+#define AZIMUTH_REQUIRE_ISA()                                                 \
+  do {                                                                        \
+    if (!isa_available()) {                                                   \
+      WARN("skipped: this CPU lacks the instruction set of this test build"); \
+      return;                                                                 \
+    }                                                                         \
+  } while (false)
+
 /// A random particle set in [-1, 1]^3: strengths in [-1, 1]^3, cores 0.05 .. 0.15.
 template <class S>
 struct particles {
@@ -30,6 +51,14 @@ struct particles {
       az[i] = S(u(g));
       sigma[i] = S(0.1 + 0.05 * u(g));
     }
+  }
+  /// Dense variant: cores of sigma_over_h times the mean spacing h = 2 / cbrt(n) (0.8 .. 1.2 of
+  /// it), so that the cores overlap many neighbours, as in a resolved wake.
+  particles(std::size_t n, unsigned seed, double sigma_over_h) : particles(n, seed) {
+    std::mt19937_64 g(seed + 17);
+    std::uniform_real_distribution<double> u(0.8, 1.2);
+    const double h = 2.0 / std::cbrt(double(n));
+    for (auto& s : sigma) s = S(sigma_over_h * h * u(g));
   }
   std::size_t size() const { return x.size(); }
   source_view<S> src() const {
@@ -129,6 +158,7 @@ int kernel_id() {
 
 TEMPLATE_TEST_CASE("SIMD induction matches the scalar reference", "[vpm][kernels]", singular,
                    rosenhead_moore, winckelmans_leonard, gaussian) {
+  AZIMUTH_REQUIRE_ISA();
   SECTION("double") {
     compare_simd_reference<TestType, double, double>(1e-12);
   }
@@ -140,8 +170,36 @@ TEMPLATE_TEST_CASE("SIMD induction matches the scalar reference", "[vpm][kernels
   }
 }
 
+TEMPLATE_TEST_CASE("SIMD velocity on dense fields (centred blocks) matches the reference",
+                   "[vpm][kernels]", double, float) {
+  AZIMUTH_REQUIRE_ISA();
+  // Dense fields take the Morton-sorted centred formulation on compact blocks (and its direct
+  // fallback on blocks that straddle a jump of the Morton curve); sparse ones mostly the direct
+  // path, which the test above covers.
+  const double tol = std::is_same_v<TestType, double> ? 1e-12 : 1e-5;
+  for (double sigma_over_h : {0.7, 1.5, 3.0})
+    for (bool sym : {false, true})
+      for (bool self : {true, false}) {
+        const std::size_t n = 2500;
+        const particles<TestType> p(n, 31, sigma_over_h);
+        const particles<TestType> ext(n / 2 + 5, 32, sigma_over_h);
+        const target_view<TestType> t = self ? p.tgt() : ext.tgt();
+        induction_options opt;
+        opt.self = self;
+        opt.symmetric_core = sym;
+        result<double> ref(t.n, false);
+        result<TestType> simd(t.n, false);
+        induce_reference<winckelmans_leonard>(p.src(), t, ref.view(), opt);
+        induce_simd<winckelmans_leonard, TestType, TestType>(p.src(), t, simd.view(), opt);
+        INFO("sigma/h=" << sigma_over_h << " sym=" << sym << " self=" << self);
+        REQUIRE(all_finite(simd));
+        CHECK(rel_error(simd, ref, 0, 3) <= tol);
+      }
+}
+
 TEMPLATE_TEST_CASE("coincident particles give no NaN", "[vpm][kernels]", singular, rosenhead_moore,
                    winckelmans_leonard, gaussian) {
+  AZIMUTH_REQUIRE_ISA();
   // 19 particles, each position used twice (pairs of coincident particles), and targets that
   // sit exactly on sources.
   particles<double> p(38, 7);
@@ -189,6 +247,7 @@ TEMPLATE_TEST_CASE("coincident particles give no NaN", "[vpm][kernels]", singula
 
 TEMPLATE_TEST_CASE("single-particle velocity matches the kernel's closed form", "[vpm][kernels]",
                    singular, rosenhead_moore, winckelmans_leonard, gaussian) {
+  AZIMUTH_REQUIRE_ISA();
   // Source at the origin with alpha = Gamma e_z; target at r e_x (+ a small tilt): with
   // r x alpha = (0, -r Gamma, 0), u = (0, Gamma g(rho) / (4 pi r^2), 0).
   const double gamma = 0.7, sigma = 0.3;
@@ -218,6 +277,7 @@ TEMPLATE_TEST_CASE("single-particle velocity matches the kernel's closed form", 
 }
 
 TEST_CASE("Gaussian kernel tends to its core limit as r -> 0", "[vpm][kernels]") {
+  AZIMUTH_REQUIRE_ISA();
   // g = sqrt(2/pi) (rho^3/3 - rho^5/10 + ...), so f -> sqrt(2/pi) / (3 s^3) and
   // df/d(r^2) -> -sqrt(2/pi) / (10 s^5).
   const double s = 0.25, c = std::sqrt(2.0 / std::numbers::pi);
@@ -233,6 +293,7 @@ TEST_CASE("Gaussian kernel tends to its core limit as r -> 0", "[vpm][kernels]")
 
 TEMPLATE_TEST_CASE("velocity gradient matches central differences of the velocity",
                    "[vpm][kernels]", singular, rosenhead_moore, winckelmans_leonard, gaussian) {
+  AZIMUTH_REQUIRE_ISA();
   const particles<double> p(60, 11);
   const particles<double> t(9, 12);
   for (bool sym : {false, true}) {
@@ -267,7 +328,10 @@ TEMPLATE_TEST_CASE("velocity gradient matches central differences of the velocit
 
 TEMPLATE_TEST_CASE("SIMD results do not depend on the thread count", "[vpm][kernels]", float,
                    double) {
-  const particles<TestType> p(1003, 5);
+  AZIMUTH_REQUIRE_ISA();
+  // 2000^2 pairs: above the serial cut-off (AZIMUTH_VPM_SERIAL_PAIRS), so 2 threads do split it
+  static_assert(2000.0 * 2000.0 >= double(AZIMUTH_VPM_SERIAL_PAIRS));
+  const particles<TestType> p(2000, 5, 1.5);
   for (bool grad : {false, true}) {
     induction_options o1, o2;
     o1.self = o2.self = true;

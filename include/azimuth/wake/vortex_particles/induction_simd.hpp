@@ -90,15 +90,28 @@ struct centred_sources {
   }
 };
 
+/// Forces inlining of the pipeline stages (GCC gives up on them in the large driver function).
+#if defined(__GNUC__)
+#define AZIMUTH_VPM_INLINE [[gnu::always_inline]] inline
+#define AZIMUTH_VPM_LAMBDA_INLINE __attribute__((always_inline))
+#else
+#define AZIMUTH_VPM_LAMBDA_INLINE
+#define AZIMUTH_VPM_INLINE inline
+#endif
+
 // Tuning knobs (compile-time).
 // AZIMUTH_VPM_CENTRED: centred velocity formulation on spatially compact target blocks (1,
-// default) or never (0). AZIMUTH_VPM_EXPANDED: in double, the centred blocks also expand
-// |x_i - x_j|^2 = |p_i|^2 + |p_j|^2 - 2 p_i.p_j (1, default; 0: never).
+// default) or never (0). AZIMUTH_VPM_EXPANDED (double) and AZIMUTH_VPM_EXPANDED_FLOAT (float):
+// the centred blocks also expand |x_i - x_j|^2 = |p_i|^2 + |p_j|^2 - 2 p_i.p_j (1, default; 0:
+// never; round-off eps (R / s)^2, bounded through AZIMUTH_VPM_KAPPA_*).
 #ifndef AZIMUTH_VPM_CENTRED
 #define AZIMUTH_VPM_CENTRED 1
 #endif
 #ifndef AZIMUTH_VPM_EXPANDED
 #define AZIMUTH_VPM_EXPANDED 1
+#endif
+#ifndef AZIMUTH_VPM_EXPANDED_FLOAT
+#define AZIMUTH_VPM_EXPANDED_FLOAT 1
 #endif
 #ifndef AZIMUTH_VPM_BLOCK_VELOCITY
 #define AZIMUTH_VPM_BLOCK_VELOCITY 4
@@ -109,20 +122,21 @@ struct centred_sources {
 #ifndef AZIMUTH_VPM_BLOCK_GRADIENT
 #define AZIMUTH_VPM_BLOCK_GRADIENT 1
 #endif
-#ifndef AZIMUTH_VPM_TARGETS_IN_MEMORY
-#define AZIMUTH_VPM_TARGETS_IN_MEMORY 0
+/// Float velocity: sources per float partial sum of a target (then added in double).
+#ifndef AZIMUTH_VPM_CHUNK_FLOAT
+#define AZIMUTH_VPM_CHUNK_FLOAT 128
 #endif
 /// Register blocks sharing one centre (and one per-block source precomputation).
 #ifndef AZIMUTH_VPM_SUPERBLOCK_FLOAT
 #define AZIMUTH_VPM_SUPERBLOCK_FLOAT 2
 #endif
 #ifndef AZIMUTH_VPM_SUPERBLOCK_DOUBLE
-#define AZIMUTH_VPM_SUPERBLOCK_DOUBLE 4
+#define AZIMUTH_VPM_SUPERBLOCK_DOUBLE 8
 #endif
 /// Compactness bound of the centred blocks: used where the block's half-diagonal R satisfies
 /// R <= kappa s_min (s_min: smallest source core), else the direct formulation.
 #ifndef AZIMUTH_VPM_KAPPA_FLOAT
-#define AZIMUTH_VPM_KAPPA_FLOAT 8.0
+#define AZIMUTH_VPM_KAPPA_FLOAT 6.0
 #endif
 #ifndef AZIMUTH_VPM_KAPPA_DOUBLE
 #define AZIMUTH_VPM_KAPPA_DOUBLE 16.0
@@ -198,8 +212,8 @@ struct target_block {
   /// Adds sources [j0, j1). Masked: the source whose index equals the target index is skipped
   /// (self-interaction); jbase is the global index of lane 0 of batch 0.
   template <bool Masked>
-  void run(const source_pack<S>& s, const centred_sources<S>& /*unused*/, std::size_t j0,
-           std::size_t j1, std::size_t jbase) noexcept {
+  AZIMUTH_VPM_INLINE void run(const source_pack<S>& s, const centred_sources<S>& /*unused*/,
+                              std::size_t j0, std::size_t j1, std::size_t jbase) noexcept {
     for (std::size_t j = j0; j < j1; ++j) {
       const batch sx(s.x[j]), sy(s.y[j]), sz(s.z[j]);
       const batch ax(s.ax[j]), ay(s.ay[j]), az(s.az[j]);
@@ -276,10 +290,6 @@ struct centred_block {
 
   batch tx[B], ty[B], tz[B], ta[B], ts2[B], lane[B];
   batch acc[B][NC];
-  /// Optional copy of tx, ty, tz, ta (outside the block: its address escapes) read through a
-  /// laundered pointer in the pair loop (memory operands on the load ports), so that the register
-  /// allocator keeps the accumulators in registers (AZIMUTH_VPM_TARGETS_IN_MEMORY).
-  const S* tmem_ext = nullptr;
 
   /// Targets from local buffers: original coordinates (or, Expanded, already -2 p_i), ta:
   /// Expanded |p_i|^2 (+ sigma_i^2 if Sym); ls2: sigma_i^2 (Sym).
@@ -302,49 +312,106 @@ struct centred_block {
       for (int c = 0; c < NC; ++c) acc[b][c] = batch(S(0));
   }
 
+  /// Adds sources [j0, j1); Masked skips the source whose index equals the target's (jbase: global
+  /// index of lane 0 of batch 0). Unmasked ranges are software-pipelined over sources: iteration j
+  /// accumulates source j, forms the factor of j + 1 and the distance of j + 2, so that the three
+  /// dependent chains of a pair (about 50 cycles) overlap without relying on the out-of-order
+  /// window (its scheduler fills up otherwise). Same operations in the same order per target as
+  /// a plain loop, so the same results. Targets and accumulators are copied to locals for the
+  /// loop (members would be reloaded and stored around every source: the source arrays may alias
+  /// them as far as the compiler knows).
   template <bool Masked>
-  void run(const source_pack<S>& s, const centred_sources<S>& cs, std::size_t j0, std::size_t j1,
-           std::size_t jbase) noexcept {
-    for (std::size_t j = j0; j < j1; ++j) {
-      [[maybe_unused]] const batch jj(S(Masked ? j - jbase : 0));
-      [[maybe_unused]] const S* tm = tmem_ext;
-#if AZIMUTH_VPM_TARGETS_IN_MEMORY && defined(__GNUC__)
-      __asm__("" : "+r"(tm));
-#endif
+  AZIMUTH_VPM_INLINE void run(const source_pack<S>& s, const centred_sources<S>& cs, std::size_t j0,
+                              std::size_t j1, std::size_t jbase) noexcept {
+    if (j1 <= j0) return;
+    batch px[B], py[B], pz[B], pa[B], ps2[B], a[B][NC];
+#pragma GCC unroll 4
+    for (int b = 0; b < B; ++b) {
+      px[b] = tx[b];
+      py[b] = ty[b];
+      pz[b] = tz[b];
+      pa[b] = ta[b];
+      ps2[b] = ts2[b];
+#pragma GCC unroll 6
+      for (int c = 0; c < NC; ++c) a[b][c] = acc[b][c];
+    }
+    // stage 1: q = r^2 + s^2 of source j for every target batch
+    auto q_stage = [&](std::size_t j, batch(&q)[B]) AZIMUTH_VPM_LAMBDA_INLINE {
 #pragma GCC unroll 4
       for (int b = 0; b < B; ++b) {
-#if AZIMUTH_VPM_TARGETS_IN_MEMORY
-        const batch tx_b = batch::load_aligned(tm + b * W),
-                    ty_b = batch::load_aligned(tm + B * W + b * W),
-                    tz_b = batch::load_aligned(tm + 2 * B * W + b * W),
-                    ta_b = batch::load_aligned(tm + 3 * B * W + b * W);
-#else
-        const batch tx_b = tx[b], ty_b = ty[b], tz_b = tz[b], ta_b = ta[b];
-#endif
-        batch rq, s2(S(0));
         if constexpr (Expanded) {
-          rq = xsimd::fma(tz_b, batch(cs.pz[j]),
-                          xsimd::fma(ty_b, batch(cs.py[j]),
-                                     xsimd::fma(tx_b, batch(cs.px[j]), ta_b + batch(cs.k[j]))));
+          q[b] = xsimd::fma(pz[b], batch(cs.pz[j]),
+                            xsimd::fma(py[b], batch(cs.py[j]),
+                                       xsimd::fma(px[b], batch(cs.px[j]), pa[b] + batch(cs.k[j]))));
         } else {
-          const batch dx = tx_b - batch(s.x[j]), dy = ty_b - batch(s.y[j]),
-                      dz = tz_b - batch(s.z[j]);
-          s2 = batch(s.s2[j]);
-          if constexpr (Sym) s2 = ts2[b] + s2;
-          rq = xsimd::fma(dz, dz, xsimd::fma(dy, dy, xsimd::fma(dx, dx, s2)));
+          const batch dx = px[b] - batch(s.x[j]), dy = py[b] - batch(s.y[j]),
+                      dz = pz[b] - batch(s.z[j]);
+          batch s2(s.s2[j]);
+          if constexpr (Sym) s2 = ps2[b] + s2;
+          q[b] = xsimd::fma(dz, dz, xsimd::fma(dy, dy, xsimd::fma(dx, dx, s2)));
         }
-        if constexpr (Expanded && Sym) s2 = ts2[b] + batch(s.s2[j]);
-        if constexpr (Expanded && !Sym && !q_pre) s2 = batch(s.s2[j]);
-        batch f = pair_velocity_factor<Kernel, Sym>(rq, s2, q_pre ? batch(s.pre[j]) : batch(S(0)));
-        if constexpr (Masked) f = xsimd::select(lane[b] != jj, f, batch(S(0)));
-        acc[b][0] = xsimd::fma(f, batch(s.ax[j]), acc[b][0]);
-        acc[b][1] = xsimd::fma(f, batch(s.ay[j]), acc[b][1]);
-        acc[b][2] = xsimd::fma(f, batch(s.az[j]), acc[b][2]);
-        acc[b][3] = xsimd::fma(f, batch(cs.bx[j]), acc[b][3]);
-        acc[b][4] = xsimd::fma(f, batch(cs.by[j]), acc[b][4]);
-        acc[b][5] = xsimd::fma(f, batch(cs.bz[j]), acc[b][5]);
       }
+    };
+    // stage 2: the velocity factor f of source j from q
+    auto f_stage = [&](std::size_t j, const batch(&q)[B], batch(&f)[B]) AZIMUTH_VPM_LAMBDA_INLINE {
+#pragma GCC unroll 4
+      for (int b = 0; b < B; ++b) {
+        batch s2(S(0));
+        if constexpr (Sym) s2 = ps2[b] + batch(s.s2[j]);
+        if constexpr (!Sym && !q_pre) s2 = batch(s.s2[j]);
+        f[b] = pair_velocity_factor<Kernel, Sym>(q[b], s2, q_pre ? batch(s.pre[j]) : batch(S(0)));
+      }
+    };
+    // stage 3: accumulate f alpha_j and f beta_j
+    auto a_stage = [&](std::size_t j, const batch(&f)[B]) AZIMUTH_VPM_LAMBDA_INLINE {
+#pragma GCC unroll 4
+      for (int b = 0; b < B; ++b) {
+        a[b][0] = xsimd::fma(f[b], batch(s.ax[j]), a[b][0]);
+        a[b][1] = xsimd::fma(f[b], batch(s.ay[j]), a[b][1]);
+        a[b][2] = xsimd::fma(f[b], batch(s.az[j]), a[b][2]);
+        a[b][3] = xsimd::fma(f[b], batch(cs.bx[j]), a[b][3]);
+        a[b][4] = xsimd::fma(f[b], batch(cs.by[j]), a[b][4]);
+        a[b][5] = xsimd::fma(f[b], batch(cs.bz[j]), a[b][5]);
+      }
+    };
+    batch q[B], f[B];
+    if constexpr (Masked) {
+      for (std::size_t j = j0; j < j1; ++j) {
+        const batch jj(S(j - jbase));
+        q_stage(j, q);
+        f_stage(j, q, f);
+#pragma GCC unroll 4
+        for (int b = 0; b < B; ++b) f[b] = xsimd::select(lane[b] != jj, f[b], batch(S(0)));
+        a_stage(j, f);
+      }
+    } else if (j1 - j0 < 2) {
+      q_stage(j0, q);
+      f_stage(j0, q, f);
+      a_stage(j0, f);
+    } else {
+      batch qn[B], fn[B];
+      q_stage(j0, q);
+      f_stage(j0, q, f);
+      q_stage(j0 + 1, q);
+      std::size_t j = j0;
+      for (; j + 2 < j1; ++j) {
+        f_stage(j + 1, q, fn);
+        q_stage(j + 2, qn);
+        a_stage(j, f);
+#pragma GCC unroll 4
+        for (int b = 0; b < B; ++b) {
+          q[b] = qn[b];
+          f[b] = fn[b];
+        }
+      }
+      f_stage(j + 1, q, fn);
+      a_stage(j, f);
+      a_stage(j + 1, fn);
     }
+#pragma GCC unroll 4
+    for (int b = 0; b < B; ++b)
+#pragma GCC unroll 6
+      for (int c = 0; c < NC; ++c) acc[b][c] = a[b][c];
   }
 };
 
@@ -466,29 +533,34 @@ void induce_simd_impl(const source_pack<S>& src, const target_view<S>& tgt, indu
   }
 }
 
-/// Velocity on Morton-ordered targets: superblocks of G register blocks share a centre c; where
-/// the superblock is compact (half-diagonal R <= kappa s_min) the centred formulation runs, else
-/// the direct one. Results are scattered back to the caller's order.
+/// Velocity on Morton-ordered targets: superblocks of G register blocks share a centre c and one
+/// per-source precomputation; where the superblock is compact (half-diagonal R <= kappa s_min)
+/// the centred formulation runs on all its blocks. Otherwise (a superblock straddling a jump of
+/// the Morton curve) each register block is tested on its own: compact ones run centred about
+/// their own centre, the rest run the direct formulation. Results are scattered back to the
+/// caller's order.
 template <class Kernel, bool Sym, class S, class A>
 void induce_velocity_sorted(const source_view<S>& sv, const target_view<S>& tgt_in,
                             induced_view<A> out, bool self, int threads) {
   using batch = xsimd::batch<S>;
   constexpr bool is_double = std::is_same_v<S, double>;
-  constexpr bool Expanded = is_double && AZIMUTH_VPM_EXPANDED != 0;
-  constexpr int BC = AZIMUTH_VPM_BLOCK_CENTRED, BD = AZIMUTH_VPM_BLOCK_VELOCITY;
+  constexpr bool Expanded = is_double ? AZIMUTH_VPM_EXPANDED != 0 : AZIMUTH_VPM_EXPANDED_FLOAT != 0;
+  constexpr int BC = AZIMUTH_VPM_BLOCK_CENTRED;
   using cblk_t = centred_block<Kernel, Sym, Expanded, BC, S>;
-  using dblk_t = target_block<Kernel, false, Sym, BD, S>;
+  using dblk_t = target_block<Kernel, false, Sym, BC, S>;  // same block size as the centred one
   constexpr std::size_t W = batch::size;
-  constexpr std::size_t TC = BC * W, TD = BD * W;
+  constexpr std::size_t TC = BC * W;  // targets per register block
   constexpr std::size_t G =
       is_double ? AZIMUTH_VPM_SUPERBLOCK_DOUBLE : AZIMUTH_VPM_SUPERBLOCK_FLOAT;
-  constexpr std::size_t TS = G * TC;  // targets per superblock (the direct path may end short)
+  constexpr std::size_t TS = G * TC;  // targets per superblock
   constexpr double kappa = is_double ? AZIMUTH_VPM_KAPPA_DOUBLE : AZIMUTH_VPM_KAPPA_FLOAT;
-  // Float: partial sums over chunks of 512 sources added in double, whatever A (the centred sums
-  // carry terms ~ R / r larger than their result; this keeps their round-off at the direct
-  // formulation's level for <2 % of the time).
+  // Float: partial sums over chunks of AZIMUTH_VPM_CHUNK_FLOAT (128) sources added in double,
+  // whatever A. The centred sums carry terms ~ R / r larger than their result, and their float
+  // round-off grows with the chunk length: 128 keeps the centred blocks' error at or below the
+  // direct formulation's (measured: 512 gave up to 1.6e-5 normwise on a sparse field, 128
+  // 4.6e-6) for ~2 % of the time.
   using AS = std::conditional_t<is_double, A, double>;
-  constexpr std::size_t chunk = is_double ? std::size_t(-1) : std::size_t(512);
+  constexpr std::size_t chunk = is_double ? std::size_t(-1) : std::size_t(AZIMUTH_VPM_CHUNK_FLOAT);
   const AS kpi = AS(-1.0 / (4.0 * std::numbers::pi));
 
   const std::size_t n = tgt_in.n;
@@ -520,123 +592,125 @@ void induce_velocity_sorted(const source_view<S>& sv, const target_view<S>& tgt_
   {
     centred_sources<S> cs;
     cs.init(src.n_pad, Expanded);
+    // centre c of the bounding box of targets [a, b) and whether it is compact
+    auto compact = [&](std::size_t a, std::size_t b, S(&c)[3]) {
+      double r2 = 0;
+      const S* lp[3] = {tx.data(), ty.data(), tz.data()};
+      for (int d = 0; d < 3; ++d) {
+        const auto [mn, mx] = std::minmax_element(lp[d] + a, lp[d] + b);
+        c[d] = S(0.5) * (*mn + *mx);
+        const double h = 0.5 * (double(*mx) - double(*mn));
+        r2 += h * h;
+      }
+      return AZIMUTH_VPM_CENTRED != 0 && r2 <= kappa2_smin2;
+    };
+    // per-source data of the centred formulation about c
+    auto prepare = [&](const S(&c)[3]) {
+      const batch cx(c[0]), cy(c[1]), cz(c[2]);
+      for (std::size_t j = 0; j < src.n_pad; j += W) {
+        const batch px = batch::load_aligned(src.x + j) - cx;
+        const batch py = batch::load_aligned(src.y + j) - cy;
+        const batch pz = batch::load_aligned(src.z + j) - cz;
+        const batch ax = batch::load_aligned(src.ax + j);
+        const batch ay = batch::load_aligned(src.ay + j);
+        const batch az = batch::load_aligned(src.az + j);
+        xsimd::fms(py, az, pz * ay).store_aligned(cs.bx + j);
+        xsimd::fms(pz, ax, px * az).store_aligned(cs.by + j);
+        xsimd::fms(px, ay, py * ax).store_aligned(cs.bz + j);
+        if constexpr (Expanded) {
+          px.store_aligned(cs.px + j);
+          py.store_aligned(cs.py + j);
+          pz.store_aligned(cs.pz + j);
+          xsimd::fma(px, px,
+                     xsimd::fma(py, py, xsimd::fma(pz, pz, batch::load_aligned(src.s2 + j))))
+              .store_aligned(cs.k + j);
+        }
+      }
+    };
+    // all sources on the register block of targets [i0, i0 + nt): centred about c, or direct
+    auto run_block = [&](std::size_t i0, std::size_t nt, bool centred, const S(&c)[3]) {
+      alignas(64) S lx[TC], ly[TC], lz[TC], la[TC], bs[TC], bl[TC];
+      for (std::size_t l = 0; l < TC; ++l) {
+        const std::size_t i = i0 + std::min(l, nt - 1);  // pad with the last valid target
+        lx[l] = tx[i];
+        ly[l] = ty[i];
+        lz[l] = tz[i];
+        bs[l] = Sym ? ts2[i] : S(0);
+        bl[l] = S(l);
+        la[l] = S(0);
+        if (centred && Expanded) {
+          const S px = tx[i] - c[0], py = ty[i] - c[1], pz = tz[i] - c[2];
+          lx[l] = S(-2) * px;
+          ly[l] = S(-2) * py;
+          lz[l] = S(-2) * pz;
+          la[l] = px * px + py * py + pz * pz + bs[l];
+        }
+      }
+      std::size_t lo = src.n, hi = src.n;
+      if (self && i0 < src.n) {
+        lo = i0;
+        hi = std::min(i0 + nt, src.n);
+      }
+      auto sweep = [&](auto& blk, auto& sum) {
+        for (std::size_t c0 = 0; c0 < src.n;) {
+          const std::size_t c1 = (src.n - c0 > chunk) ? c0 + chunk : src.n;
+          blk.zero();
+          const std::size_t a = std::clamp(lo, c0, c1), e = std::clamp(hi, c0, c1);
+          blk.template run<false>(src, cs, c0, a, i0);
+          blk.template run<true>(src, cs, a, e, i0);
+          blk.template run<false>(src, cs, e, c1, i0);
+          using blk_type = std::remove_reference_t<decltype(blk)>;
+          alignas(64) S tmp[TC];
+          for (int q = 0; q < blk_type::NC; ++q) {
+            for (int b = 0; b < BC; ++b) blk.acc[b][q].store_aligned(tmp + std::size_t(b) * W);
+            for (std::size_t l = 0; l < TC; ++l) sum[q][l] += AS(tmp[l]);
+          }
+          c0 = c1;
+        }
+      };
+      if (centred) {
+        cblk_t blk;
+        blk.load(lx, ly, lz, la, bs, bl);
+        alignas(64) AS sum[6][TC] = {};
+        sweep(blk, sum);
+        for (std::size_t l = 0; l < nt; ++l) {
+          const std::size_t i = i0 + l;
+          // u = k (p_i x sum f alpha - sum f beta)
+          const AS px = AS(tx[i] - c[0]), py = AS(ty[i] - c[1]), pz = AS(tz[i] - c[2]);
+          ou[i] = kpi * (py * sum[2][l] - pz * sum[1][l] - sum[3][l]);
+          ov[i] = kpi * (pz * sum[0][l] - px * sum[2][l] - sum[4][l]);
+          ow[i] = kpi * (px * sum[1][l] - py * sum[0][l] - sum[5][l]);
+        }
+      } else {
+        dblk_t blk;
+        blk.load(lx, ly, lz, bs, bl);
+        alignas(64) AS sum[3][TC] = {};
+        sweep(blk, sum);
+        for (std::size_t l = 0; l < nt; ++l) {
+          const std::size_t i = i0 + l;
+          ou[i] = kpi * sum[0][l];
+          ov[i] = kpi * sum[1][l];
+          ow[i] = kpi * sum[2][l];
+        }
+      }
+    };
 #if defined(_OPENMP)
 #pragma omp for schedule(static)
 #endif
     for (long long ib = 0; ib < nb; ++ib) {
       const std::size_t s0 = std::size_t(ib) * TS;
       const std::size_t s1 = std::min(n, s0 + TS);
-      // bounding box and centre of the superblock
       S c[3];
-      double r2 = 0;
-      {
-        const S* lp[3] = {tx.data(), ty.data(), tz.data()};
-        for (int d = 0; d < 3; ++d) {
-          const auto [mn, mx] = std::minmax_element(lp[d] + s0, lp[d] + s1);
-          c[d] = S(0.5) * (*mn + *mx);
-          const double h = 0.5 * (double(*mx) - double(*mn));
-          r2 += h * h;
-        }
-      }
-      const bool centred = AZIMUTH_VPM_CENTRED != 0 && r2 <= kappa2_smin2;
-      if (centred) {
-        const batch cx(c[0]), cy(c[1]), cz(c[2]);
-        for (std::size_t j = 0; j < src.n_pad; j += W) {
-          const batch px = batch::load_aligned(src.x + j) - cx;
-          const batch py = batch::load_aligned(src.y + j) - cy;
-          const batch pz = batch::load_aligned(src.z + j) - cz;
-          const batch ax = batch::load_aligned(src.ax + j);
-          const batch ay = batch::load_aligned(src.ay + j);
-          const batch az = batch::load_aligned(src.az + j);
-          xsimd::fms(py, az, pz * ay).store_aligned(cs.bx + j);
-          xsimd::fms(pz, ax, px * az).store_aligned(cs.by + j);
-          xsimd::fms(px, ay, py * ax).store_aligned(cs.bz + j);
-          if constexpr (Expanded) {
-            px.store_aligned(cs.px + j);
-            py.store_aligned(cs.py + j);
-            pz.store_aligned(cs.pz + j);
-            xsimd::fma(px, px,
-                       xsimd::fma(py, py, xsimd::fma(pz, pz, batch::load_aligned(src.s2 + j))))
-                .store_aligned(cs.k + j);
-          }
-        }
-      }
-      const std::size_t T = centred ? TC : TD;
-      for (std::size_t i0 = s0; i0 < s1; i0 += T) {
-        const std::size_t nt = std::min(T, s1 - i0);
-        alignas(64) S lx[TD > TC ? TD : TC], ly[TD > TC ? TD : TC], lz[TD > TC ? TD : TC],
-            la[TD > TC ? TD : TC], bs[TD > TC ? TD : TC], bl[TD > TC ? TD : TC];
-        for (std::size_t l = 0; l < T; ++l) {
-          const std::size_t i = i0 + std::min(l, nt - 1);  // pad with the last valid target
-          lx[l] = tx[i];
-          ly[l] = ty[i];
-          lz[l] = tz[i];
-          bs[l] = Sym ? ts2[i] : S(0);
-          bl[l] = S(l);
-          la[l] = S(0);
-          if (centred && Expanded) {
-            const S px = tx[i] - c[0], py = ty[i] - c[1], pz = tz[i] - c[2];
-            lx[l] = S(-2) * px;
-            ly[l] = S(-2) * py;
-            lz[l] = S(-2) * pz;
-            la[l] = px * px + py * py + pz * pz + bs[l];
-          }
-        }
-        std::size_t lo = src.n, hi = src.n;
-        if (self && i0 < src.n) {
-          lo = i0;
-          hi = std::min(i0 + nt, src.n);
-        }
-        auto sweep = [&](auto& blk, auto& sum) {
-          for (std::size_t c0 = 0; c0 < src.n;) {
-            const std::size_t c1 = (src.n - c0 > chunk) ? c0 + chunk : src.n;
-            blk.zero();
-            const std::size_t a = std::clamp(lo, c0, c1), e = std::clamp(hi, c0, c1);
-            blk.template run<false>(src, cs, c0, a, i0);
-            blk.template run<true>(src, cs, a, e, i0);
-            blk.template run<false>(src, cs, e, c1, i0);
-            using blk_type = std::remove_reference_t<decltype(blk)>;
-            constexpr int NB = int(sizeof(blk.tx) / sizeof(blk.tx[0]));
-            alignas(64) S tmp[NB * W];
-            for (int q = 0; q < blk_type::NC; ++q) {
-              for (int b = 0; b < NB; ++b) blk.acc[b][q].store_aligned(tmp + std::size_t(b) * W);
-              for (std::size_t l = 0; l < NB * W; ++l) sum[q][l] += AS(tmp[l]);
-            }
-            c0 = c1;
-          }
-        };
-        if (centred) {
-          cblk_t blk;
-          blk.load(lx, ly, lz, la, bs, bl);
-          alignas(64) S tmem[4][TC];
-          for (std::size_t l = 0; l < TC; ++l) {
-            tmem[0][l] = lx[l];
-            tmem[1][l] = ly[l];
-            tmem[2][l] = lz[l];
-            tmem[3][l] = la[l];
-          }
-          blk.tmem_ext = &tmem[0][0];
-          alignas(64) AS sum[6][TC] = {};
-          sweep(blk, sum);
-          for (std::size_t l = 0; l < nt; ++l) {
-            const std::size_t i = i0 + l;
-            // u = k (p_i x sum f alpha - sum f beta)
-            const AS px = AS(tx[i] - c[0]), py = AS(ty[i] - c[1]), pz = AS(tz[i] - c[2]);
-            ou[i] = kpi * (py * sum[2][l] - pz * sum[1][l] - sum[3][l]);
-            ov[i] = kpi * (pz * sum[0][l] - px * sum[2][l] - sum[4][l]);
-            ow[i] = kpi * (px * sum[1][l] - py * sum[0][l] - sum[5][l]);
-          }
-        } else {
-          dblk_t blk;
-          blk.load(lx, ly, lz, bs, bl);
-          alignas(64) AS sum[3][TD] = {};
-          sweep(blk, sum);
-          for (std::size_t l = 0; l < nt; ++l) {
-            const std::size_t i = i0 + l;
-            ou[i] = kpi * sum[0][l];
-            ov[i] = kpi * sum[1][l];
-            ow[i] = kpi * sum[2][l];
-          }
+      if (compact(s0, s1, c)) {
+        prepare(c);
+        for (std::size_t i0 = s0; i0 < s1; i0 += TC) run_block(i0, std::min(TC, s1 - i0), true, c);
+      } else {
+        for (std::size_t i0 = s0; i0 < s1; i0 += TC) {
+          const std::size_t nt = std::min(TC, s1 - i0);
+          S cb[3];
+          const bool centred = compact(i0, i0 + nt, cb);
+          if (centred) prepare(cb);
+          run_block(i0, nt, centred, cb);
         }
       }
     }
@@ -657,7 +731,8 @@ void induce_velocity_sorted(const source_view<S>& sv, const target_view<S>& tgt_
 /// are padded in a local buffer (nothing is read past the arrays); OpenMP over target blocks with
 /// opt.threads threads (0 = all). Each target's sum runs in a fixed source order, so results do not
 /// depend on the thread count. S = float or double (pair arithmetic in S); A = S, or A = double
-/// with S = float: float partial sums over chunks of 512 sources, accumulated in double.
+/// with S = float: float partial sums over chunks of sources (512 direct, AZIMUTH_VPM_CHUNK_FLOAT
+/// on the sorted velocity path), accumulated in double.
 template <class Kernel, class S, class A = S>
 requires regularization<Kernel>
 void induce_simd(const source_view<S>& src, const target_view<S>& tgt, induced_view<A> out,
