@@ -2,7 +2,9 @@
 //
 // Reports interactions per second and the fraction of the measured FMA peak of the matching
 // precision (30 flops per velocity interaction, 70 per velocity+gradient interaction), for the
-// scalar reference and the SIMD kernel in float and double, on 1 thread and on all threads.
+// scalar reference and the SIMD kernel in float and double, on 1 thread and on all threads, and
+// the speedup of all threads over one (scaling/...). Each kernel evaluation is paired with a peak
+// measurement right after it (see bm_kernel).
 // Kernel: Winckelmans-Leonard (the library default), sources = targets = N, self-interaction.
 #include <benchmark/benchmark.h>
 
@@ -147,6 +149,27 @@ struct field {
   }
 };
 
+/// FMA rate [flop/s] on `threads` threads over about `seconds` (from the best per-core peak).
+template <class S>
+double paired_peak(int threads, double seconds) {
+  using batch = xsimd::batch<S>;
+  const double flops_per_iter = 12.0 * double(batch::size) * 2.0;
+  const long iters = std::max(100000L, long(seconds * per_core_peak<S>() / flops_per_iter));
+  return measure_fma_rate<S>(threads, iters);
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+/// One kernel evaluation (timed), then the FMA peak on the same threads right after it, for about
+/// half the evaluation's time (2 .. 50 ms): on this shared VM the speed of a core moves by up to
+/// 2x within seconds, so each evaluation is compared with the peak of its own moment and the
+/// median of these paired ratios is reported as fraction_of_peak. Manual time: the reported time
+/// per iteration is the kernel's alone.
 template <class S>
 void bm_kernel(benchmark::State& state, bool grad, bool simd, int threads) {
   const std::size_t n = std::size_t(state.range(0));
@@ -154,30 +177,65 @@ void bm_kernel(benchmark::State& state, bool grad, bool simd, int threads) {
   induction_options opt;
   opt.self = true;
   opt.threads = threads;
+  const double flops = grad ? 70.0 : 30.0;
+  const double pairs = double(n) * double(n - 1);
   double secs = 0;
   long evals = 0;
+  std::vector<double> ratios;
   for (auto _ : state) {
     const auto t0 = clock_type::now();
     if (simd)
       induce_simd<kernel_t, S, S>(f.sources(), f.targets(), f.outputs(f.out_s, grad), opt);
     else
       induce_reference<kernel_t, S>(f.sources(), f.targets(), f.outputs(f.out_d, grad), opt);
-    secs += std::chrono::duration<double>(clock_type::now() - t0).count();
-    ++evals;
+    const double dt = std::chrono::duration<double>(clock_type::now() - t0).count();
     benchmark::ClobberMemory();
+    state.SetIterationTime(dt);
+    secs += dt;
+    ++evals;
+    const double peak = paired_peak<S>(threads, std::clamp(0.5 * dt, 2e-3, 5e-2));
+    ratios.push_back(pairs * flops / dt / peak);
   }
-  const double inter = double(n) * double(n - 1) * double(evals);
-  const double rate = inter / secs;
-  const double flops = grad ? 70.0 : 30.0;
-  // Per-core peak measured right after the kernel, under the same machine load (best of 3).
-  double local_peak = 0;
-  for (int r = 0; r < 3; ++r) local_peak = std::max(local_peak, measure_fma_rate<S>(1, 2'000'000));
+  const double rate = pairs * double(evals) / secs;
   state.counters["interactions_per_s"] = benchmark::Counter(rate);
   state.counters["gflop_per_s"] = benchmark::Counter(rate * flops * 1e-9);
-  state.counters["fraction_of_peak"] = benchmark::Counter(rate * flops / (threads * local_peak));
-  // conservative: against the best per-core peak of the whole run
+  state.counters["fraction_of_peak"] = benchmark::Counter(median(ratios));
+  // conservative: mean rate against the best per-core peak of the whole run
   state.counters["fraction_of_best_peak"] =
-      benchmark::Counter(rate * flops / (threads * std::max(local_peak, per_core_peak<S>())));
+      benchmark::Counter(rate * flops / (threads * per_core_peak<S>()));
+}
+
+/// Thread scaling in one benchmark: each iteration evaluates the SIMD kernel on 1 thread and on
+/// `threads` threads back to back, each followed by the FMA peak on as many threads, and records
+/// speedup = t_1 / t_n and the machine's own peak_speedup = peak_n / peak_1 at that moment (on
+/// this VM the second core is often shared with another guest, which no code can scale past);
+/// speedup_normalized = speedup * threads / peak_speedup. Medians over the iterations.
+template <class S>
+void bm_scaling(benchmark::State& state, bool grad, int threads) {
+  const std::size_t n = std::size_t(state.range(0));
+  field<S> f(n);
+  std::vector<double> speedups, peak_speedups, normalized;
+  for (auto _ : state) {
+    double dt[2], peak[2];
+    for (int k = 0; k < 2; ++k) {
+      induction_options opt;
+      opt.self = true;
+      opt.threads = k == 0 ? 1 : threads;
+      const auto t0 = clock_type::now();
+      induce_simd<kernel_t, S, S>(f.sources(), f.targets(), f.outputs(f.out_s, grad), opt);
+      dt[k] = std::chrono::duration<double>(clock_type::now() - t0).count();
+      benchmark::ClobberMemory();
+      peak[k] = paired_peak<S>(opt.threads, std::clamp(0.5 * dt[k], 2e-3, 5e-2));
+    }
+    state.SetIterationTime(dt[0] + dt[1]);
+    speedups.push_back(dt[0] / dt[1]);
+    peak_speedups.push_back(peak[1] / peak[0]);
+    normalized.push_back(dt[0] / dt[1] * threads * peak[0] / peak[1]);
+  }
+  state.counters["speedup"] = benchmark::Counter(median(speedups));
+  state.counters["peak_speedup"] = benchmark::Counter(median(peak_speedups));
+  state.counters["speedup_normalized"] = benchmark::Counter(median(normalized));
+  state.counters["threads"] = benchmark::Counter(threads);
 }
 
 template <class S>
@@ -202,13 +260,25 @@ void register_precision() {
       const std::string name = what + "/simd/" + prec<S>() + "/threads:" + std::to_string(t);
       auto* b = benchmark::RegisterBenchmark(
           name.c_str(), [grad, t](benchmark::State& s) { bm_kernel<S>(s, grad, true, t); });
-      b->UseRealTime()->Unit(benchmark::kMillisecond)->RangeMultiplier(2)->Range(1 << 10, 1 << 16);
+      b->UseManualTime()
+          ->Unit(benchmark::kMillisecond)
+          ->RangeMultiplier(2)
+          ->Range(1 << 10, 1 << 16);
+    }
+    if (nt > 1) {
+      const std::string name =
+          "scaling/" + what + "/simd/" + prec<S>() + "/threads:" + std::to_string(nt);
+      benchmark::RegisterBenchmark(name.c_str(),
+                                   [grad, nt](benchmark::State& s) { bm_scaling<S>(s, grad, nt); })
+          ->UseManualTime()
+          ->Unit(benchmark::kMillisecond)
+          ->Arg(1 << 14);
     }
     // scalar double-precision reference (serial), up to 16k
     const std::string name = what + "/reference/" + prec<S>() + "/threads:1";
     benchmark::RegisterBenchmark(name.c_str(),
                                  [grad](benchmark::State& s) { bm_kernel<S>(s, grad, false, 1); })
-        ->UseRealTime()
+        ->UseManualTime()
         ->Unit(benchmark::kMillisecond)
         ->RangeMultiplier(2)
         ->Range(1 << 10, 1 << 14);

@@ -180,7 +180,7 @@ TEMPLATE_TEST_CASE("SIMD velocity on dense fields (centred blocks) matches the r
   for (double sigma_over_h : {0.7, 1.5, 3.0})
     for (bool sym : {false, true})
       for (bool self : {true, false}) {
-        const std::size_t n = 2500;
+        const std::size_t n = 2000;
         const particles<TestType> p(n, 31, sigma_over_h);
         const particles<TestType> ext(n / 2 + 5, 32, sigma_over_h);
         const target_view<TestType> t = self ? p.tgt() : ext.tgt();

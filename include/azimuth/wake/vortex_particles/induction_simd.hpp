@@ -90,13 +90,15 @@ struct centred_sources {
   }
 };
 
-/// Forces inlining of the pipeline stages (GCC gives up on them in the large driver function).
-#if defined(__GNUC__)
+/// Forces inlining of the pair loops (GCC gives up on them inside the large driver functions,
+/// and a call boundary sends the accumulators through memory). Not under AddressSanitizer: the
+/// instrumented, force-inlined copies take minutes to compile and the checks do not need them.
+#if defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
 #define AZIMUTH_VPM_INLINE [[gnu::always_inline]] inline
 #define AZIMUTH_VPM_LAMBDA_INLINE __attribute__((always_inline))
 #else
-#define AZIMUTH_VPM_LAMBDA_INLINE
 #define AZIMUTH_VPM_INLINE inline
+#define AZIMUTH_VPM_LAMBDA_INLINE
 #endif
 
 // Tuning knobs (compile-time).
@@ -131,7 +133,7 @@ struct centred_sources {
 #define AZIMUTH_VPM_SUPERBLOCK_FLOAT 2
 #endif
 #ifndef AZIMUTH_VPM_SUPERBLOCK_DOUBLE
-#define AZIMUTH_VPM_SUPERBLOCK_DOUBLE 8
+#define AZIMUTH_VPM_SUPERBLOCK_DOUBLE 16
 #endif
 /// Compactness bound of the centred blocks: used where the block's half-diagonal R satisfies
 /// R <= kappa s_min (s_min: smallest source core), else the direct formulation.
@@ -561,6 +563,8 @@ void induce_velocity_sorted(const source_view<S>& sv, const target_view<S>& tgt_
   // 4.6e-6) for ~2 % of the time.
   using AS = std::conditional_t<is_double, A, double>;
   constexpr std::size_t chunk = is_double ? std::size_t(-1) : std::size_t(AZIMUTH_VPM_CHUNK_FLOAT);
+  // sources per tile of the centred blocks (float: the chunk; double: 256, ~22 KB of tile data)
+  constexpr std::size_t tile = is_double ? std::size_t(256) : chunk;
   const AS kpi = AS(-1.0 / (4.0 * std::numbers::pi));
 
   const std::size_t n = tgt_in.n;
@@ -604,113 +608,149 @@ void induce_velocity_sorted(const source_view<S>& sv, const target_view<S>& tgt_
       }
       return AZIMUTH_VPM_CENTRED != 0 && r2 <= kappa2_smin2;
     };
-    // per-source data of the centred formulation about c
-    auto prepare = [&](const S(&c)[3]) {
+    // per-source data of the centred formulation about c, sources [j0, j1) (whole batches; the
+    // arrays are padded to n_pad)
+    auto prepare = [&](const S(&c)[3], std::size_t j0, std::size_t j1) {
+      // pointers in locals: stores through S* could alias the members as far as GCC knows
+      const S *sx = src.x, *sy = src.y, *sz = src.z, *sax = src.ax, *say = src.ay, *saz = src.az,
+              *ss2 = src.s2;
+      S *bx = cs.bx, *by = cs.by, *bz = cs.bz, *px_ = cs.px, *py_ = cs.py, *pz_ = cs.pz, *pk = cs.k;
       const batch cx(c[0]), cy(c[1]), cz(c[2]);
-      for (std::size_t j = 0; j < src.n_pad; j += W) {
-        const batch px = batch::load_aligned(src.x + j) - cx;
-        const batch py = batch::load_aligned(src.y + j) - cy;
-        const batch pz = batch::load_aligned(src.z + j) - cz;
-        const batch ax = batch::load_aligned(src.ax + j);
-        const batch ay = batch::load_aligned(src.ay + j);
-        const batch az = batch::load_aligned(src.az + j);
-        xsimd::fms(py, az, pz * ay).store_aligned(cs.bx + j);
-        xsimd::fms(pz, ax, px * az).store_aligned(cs.by + j);
-        xsimd::fms(px, ay, py * ax).store_aligned(cs.bz + j);
+      for (std::size_t j = j0 / W * W; j < j1; j += W) {
+        const batch px = batch::load_aligned(sx + j) - cx;
+        const batch py = batch::load_aligned(sy + j) - cy;
+        const batch pz = batch::load_aligned(sz + j) - cz;
+        const batch ax = batch::load_aligned(sax + j);
+        const batch ay = batch::load_aligned(say + j);
+        const batch az = batch::load_aligned(saz + j);
+        xsimd::fms(py, az, pz * ay).store_aligned(bx + j);
+        xsimd::fms(pz, ax, px * az).store_aligned(by + j);
+        xsimd::fms(px, ay, py * ax).store_aligned(bz + j);
         if constexpr (Expanded) {
-          px.store_aligned(cs.px + j);
-          py.store_aligned(cs.py + j);
-          pz.store_aligned(cs.pz + j);
-          xsimd::fma(px, px,
-                     xsimd::fma(py, py, xsimd::fma(pz, pz, batch::load_aligned(src.s2 + j))))
-              .store_aligned(cs.k + j);
+          px.store_aligned(px_ + j);
+          py.store_aligned(py_ + j);
+          pz.store_aligned(pz_ + j);
+          xsimd::fma(px, px, xsimd::fma(py, py, xsimd::fma(pz, pz, batch::load_aligned(ss2 + j))))
+              .store_aligned(pk + j);
         }
       }
     };
-    // all sources on the register block of targets [i0, i0 + nt): centred about c, or direct
-    auto run_block = [&](std::size_t i0, std::size_t nt, bool centred, const S(&c)[3]) {
-      alignas(64) S lx[TC], ly[TC], lz[TC], la[TC], bs[TC], bl[TC];
+    // local, padded copy of the register block of targets [i0, i0 + nt) (about c if centred)
+    struct block_targets {
+      alignas(64) S x[TC], y[TC], z[TC], a[TC], s2[TC], lane[TC];
+    };
+    auto gather = [&](std::size_t i0, std::size_t nt, bool centred, const S(&c)[3],
+                      block_targets& t) {
       for (std::size_t l = 0; l < TC; ++l) {
         const std::size_t i = i0 + std::min(l, nt - 1);  // pad with the last valid target
-        lx[l] = tx[i];
-        ly[l] = ty[i];
-        lz[l] = tz[i];
-        bs[l] = Sym ? ts2[i] : S(0);
-        bl[l] = S(l);
-        la[l] = S(0);
+        t.x[l] = tx[i];
+        t.y[l] = ty[i];
+        t.z[l] = tz[i];
+        t.s2[l] = Sym ? ts2[i] : S(0);
+        t.lane[l] = S(l);
+        t.a[l] = S(0);
         if (centred && Expanded) {
           const S px = tx[i] - c[0], py = ty[i] - c[1], pz = tz[i] - c[2];
-          lx[l] = S(-2) * px;
-          ly[l] = S(-2) * py;
-          lz[l] = S(-2) * pz;
-          la[l] = px * px + py * py + pz * pz + bs[l];
+          t.x[l] = S(-2) * px;
+          t.y[l] = S(-2) * py;
+          t.z[l] = S(-2) * pz;
+          t.a[l] = px * px + py * py + pz * pz + t.s2[l];
         }
       }
+    };
+    // sources [c0, c1) on a block whose accumulators were zeroed, masking the self range, then the
+    // block's partial sums added into sum (in AS)
+    auto sweep = [&](auto& blk, auto& sum, std::size_t i0, std::size_t nt, std::size_t c0,
+                     std::size_t c1) {
       std::size_t lo = src.n, hi = src.n;
       if (self && i0 < src.n) {
         lo = i0;
         hi = std::min(i0 + nt, src.n);
       }
-      auto sweep = [&](auto& blk, auto& sum) {
-        for (std::size_t c0 = 0; c0 < src.n;) {
-          const std::size_t c1 = (src.n - c0 > chunk) ? c0 + chunk : src.n;
-          blk.zero();
-          const std::size_t a = std::clamp(lo, c0, c1), e = std::clamp(hi, c0, c1);
-          blk.template run<false>(src, cs, c0, a, i0);
-          blk.template run<true>(src, cs, a, e, i0);
-          blk.template run<false>(src, cs, e, c1, i0);
-          using blk_type = std::remove_reference_t<decltype(blk)>;
-          alignas(64) S tmp[TC];
-          for (int q = 0; q < blk_type::NC; ++q) {
-            for (int b = 0; b < BC; ++b) blk.acc[b][q].store_aligned(tmp + std::size_t(b) * W);
-            for (std::size_t l = 0; l < TC; ++l) sum[q][l] += AS(tmp[l]);
-          }
-          c0 = c1;
+      const std::size_t a = std::clamp(lo, c0, c1), e = std::clamp(hi, c0, c1);
+      blk.template run<false>(src, cs, c0, a, i0);
+      blk.template run<true>(src, cs, a, e, i0);
+      blk.template run<false>(src, cs, e, c1, i0);
+      using blk_type = std::remove_reference_t<decltype(blk)>;
+      alignas(64) S tmp[TC];
+      for (int q = 0; q < blk_type::NC; ++q) {
+        for (int b = 0; b < BC; ++b) blk.acc[b][q].store_aligned(tmp + std::size_t(b) * W);
+        for (std::size_t l = 0; l < TC; ++l) sum[q][l] += AS(tmp[l]);
+      }
+    };
+    // Centred: the register blocks of targets [s0, s1) about c. Tiled over the sources: each tile's
+    // per-source data is prepared right before all blocks sweep it, so it is read back from L1
+    // (prepared whole, its 7 arrays stream through L2 and cost ~6 % of the time in float).
+    auto run_centred = [&](std::size_t s0, std::size_t s1, const S(&c)[3]) {
+      const std::size_t nbk = (s1 - s0 + TC - 1) / TC;  // <= G
+      cblk_t blk[G];
+      alignas(64) AS sum[G][6][TC];
+      for (std::size_t k = 0; k < nbk; ++k) {
+        const std::size_t i0 = s0 + k * TC;
+        block_targets t;
+        gather(i0, std::min(TC, s1 - i0), true, c, t);
+        blk[k].load(t.x, t.y, t.z, t.a, t.s2, t.lane);
+        for (auto& row : sum[k])
+          for (auto& v : row) v = AS(0);
+      }
+      for (std::size_t c0 = 0; c0 < src.n;) {
+        const std::size_t c1 = (src.n - c0 > tile) ? c0 + tile : src.n;
+        prepare(c, c0, c1);
+        for (std::size_t k = 0; k < nbk; ++k) {
+          const std::size_t i0 = s0 + k * TC;
+          blk[k].zero();
+          sweep(blk[k], sum[k], i0, std::min(TC, s1 - i0), c0, c1);
         }
-      };
-      if (centred) {
-        cblk_t blk;
-        blk.load(lx, ly, lz, la, bs, bl);
-        alignas(64) AS sum[6][TC] = {};
-        sweep(blk, sum);
-        for (std::size_t l = 0; l < nt; ++l) {
-          const std::size_t i = i0 + l;
+        c0 = c1;
+      }
+      for (std::size_t k = 0; k < nbk; ++k)
+        for (std::size_t l = 0; l < std::min(TC, s1 - s0 - k * TC); ++l) {
+          const std::size_t i = s0 + k * TC + l;
           // u = k (p_i x sum f alpha - sum f beta)
           const AS px = AS(tx[i] - c[0]), py = AS(ty[i] - c[1]), pz = AS(tz[i] - c[2]);
-          ou[i] = kpi * (py * sum[2][l] - pz * sum[1][l] - sum[3][l]);
-          ov[i] = kpi * (pz * sum[0][l] - px * sum[2][l] - sum[4][l]);
-          ow[i] = kpi * (px * sum[1][l] - py * sum[0][l] - sum[5][l]);
+          const auto& sm = sum[k];
+          ou[i] = kpi * (py * sm[2][l] - pz * sm[1][l] - sm[3][l]);
+          ov[i] = kpi * (pz * sm[0][l] - px * sm[2][l] - sm[4][l]);
+          ow[i] = kpi * (px * sm[1][l] - py * sm[0][l] - sm[5][l]);
         }
-      } else {
-        dblk_t blk;
-        blk.load(lx, ly, lz, bs, bl);
-        alignas(64) AS sum[3][TC] = {};
-        sweep(blk, sum);
-        for (std::size_t l = 0; l < nt; ++l) {
-          const std::size_t i = i0 + l;
-          ou[i] = kpi * sum[0][l];
-          ov[i] = kpi * sum[1][l];
-          ow[i] = kpi * sum[2][l];
-        }
+    };
+    // Direct: one register block, all sources (chunked partial sums in float)
+    auto run_direct = [&](std::size_t i0, std::size_t nt) {
+      const S c0[3] = {S(0), S(0), S(0)};
+      block_targets t;
+      gather(i0, nt, false, c0, t);
+      dblk_t blk;
+      blk.load(t.x, t.y, t.z, t.s2, t.lane);
+      alignas(64) AS sum[3][TC] = {};
+      for (std::size_t j0 = 0; j0 < src.n;) {
+        const std::size_t j1 = (src.n - j0 > chunk) ? j0 + chunk : src.n;
+        blk.zero();
+        sweep(blk, sum, i0, nt, j0, j1);
+        j0 = j1;
+      }
+      for (std::size_t l = 0; l < nt; ++l) {
+        ou[i0 + l] = kpi * sum[0][l];
+        ov[i0 + l] = kpi * sum[1][l];
+        ow[i0 + l] = kpi * sum[2][l];
       }
     };
 #if defined(_OPENMP)
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 1)
 #endif
     for (long long ib = 0; ib < nb; ++ib) {
       const std::size_t s0 = std::size_t(ib) * TS;
       const std::size_t s1 = std::min(n, s0 + TS);
       S c[3];
       if (compact(s0, s1, c)) {
-        prepare(c);
-        for (std::size_t i0 = s0; i0 < s1; i0 += TC) run_block(i0, std::min(TC, s1 - i0), true, c);
+        run_centred(s0, s1, c);
       } else {
         for (std::size_t i0 = s0; i0 < s1; i0 += TC) {
           const std::size_t nt = std::min(TC, s1 - i0);
           S cb[3];
-          const bool centred = compact(i0, i0 + nt, cb);
-          if (centred) prepare(cb);
-          run_block(i0, nt, centred, cb);
+          if (compact(i0, i0 + nt, cb))
+            run_centred(i0, i0 + nt, cb);
+          else
+            run_direct(i0, nt);
         }
       }
     }
