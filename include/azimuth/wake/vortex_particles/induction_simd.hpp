@@ -212,65 +212,126 @@ struct target_block {
   }
 
   /// Adds sources [j0, j1). Masked: the source whose index equals the target index is skipped
-  /// (self-interaction); jbase is the global index of lane 0 of batch 0.
+  /// (self-interaction); jbase is the global index of lane 0 of batch 0. Targets and
+  /// accumulators in locals, as in centred_block::run; with the gradient, unmasked ranges are
+  /// software-pipelined over sources (distance and kernel factors of source j + 1 formed while
+  /// source j is accumulated: 3-4 % faster).
   template <bool Masked>
   AZIMUTH_VPM_INLINE void run(const source_pack<S>& s, const centred_sources<S>& /*unused*/,
                               std::size_t j0, std::size_t j1, std::size_t jbase) noexcept {
-    for (std::size_t j = j0; j < j1; ++j) {
+    if (j1 <= j0) return;
+    batch px[B], py[B], pz[B], ps2[B], a[B][NC];
+#pragma GCC unroll 4
+    for (int b = 0; b < B; ++b) {
+      px[b] = tx[b];
+      py[b] = ty[b];
+      pz[b] = tz[b];
+      ps2[b] = ts2[b];
+#pragma GCC unroll 15
+      for (int c = 0; c < NC; ++c) a[b][c] = acc[b][c];
+    }
+    struct pair_state {
+      batch dx, dy, dz, f, df;
+    };
+    // distance and kernel factors of source j for every target batch
+    auto f_stage = [&](std::size_t j, pair_state(&st)[B]) AZIMUTH_VPM_LAMBDA_INLINE {
       const batch sx(s.x[j]), sy(s.y[j]), sz(s.z[j]);
-      const batch ax(s.ax[j]), ay(s.ay[j]), az(s.az[j]);
       batch ss2(s.s2[j]);
       batch pre(S(0));
       if constexpr (q_pre)
         pre = batch(s.pre[j]);
       else
         opaque(ss2);  // keep s^2 a vector: products with it stay one vector op per source
-      [[maybe_unused]] const batch jj(S(Masked ? j - jbase : 0));
 #pragma GCC unroll 4
       for (int b = 0; b < B; ++b) {
-        const batch dx = tx[b] - sx, dy = ty[b] - sy, dz = tz[b] - sz;
+        const batch dx = px[b] - sx, dy = py[b] - sy, dz = pz[b] - sz;
         batch s2 = ss2;
-        if constexpr (Sym) s2 = ts2[b] + ss2;
+        if constexpr (Sym) s2 = ps2[b] + ss2;
         // q = r^2 + s^2 (kernels of q) or r^2
         const batch rq =
             xsimd::fma(dz, dz, xsimd::fma(dy, dy, q_form ? xsimd::fma(dx, dx, s2) : dx * dx));
+        st[b].dx = dx;
+        st[b].dy = dy;
+        st[b].dz = dz;
         if constexpr (!Grad) {
-          batch f = pair_velocity_factor<Kernel, Sym>(rq, s2, pre);
-          if constexpr (Masked) f = xsimd::select(lane[b] != jj, f, batch(S(0)));
-          acc[b][0] = xsimd::fma(f, xsimd::fms(dy, az, dz * ay), acc[b][0]);
-          acc[b][1] = xsimd::fma(f, xsimd::fms(dz, ax, dx * az), acc[b][1]);
-          acc[b][2] = xsimd::fma(f, xsimd::fms(dx, ay, dy * ax), acc[b][2]);
+          st[b].f = pair_velocity_factor<Kernel, Sym>(rq, s2, pre);
         } else {
           kernel_factors<batch> kf;
           if constexpr (q_form)
             kf = Kernel::factors_from_q(rq, s2);
           else
             kf = Kernel::factors(rq, s2);
-          if constexpr (Masked) {
-            const auto keep = lane[b] != jj;
-            kf.f = xsimd::select(keep, kf.f, batch(S(0)));
-            kf.df = xsimd::select(keep, kf.df, batch(S(0)));
-          }
+          st[b].f = kf.f;
+          st[b].df = kf.df;
+        }
+      }
+    };
+    // accumulate source j
+    auto a_stage = [&](std::size_t j, const pair_state(&st)[B]) AZIMUTH_VPM_LAMBDA_INLINE {
+      const batch ax(s.ax[j]), ay(s.ay[j]), az(s.az[j]);
+#pragma GCC unroll 4
+      for (int b = 0; b < B; ++b) {
+        const batch dx = st[b].dx, dy = st[b].dy, dz = st[b].dz, f = st[b].f;
+        if constexpr (!Grad) {
+          a[b][0] = xsimd::fma(f, xsimd::fms(dy, az, dz * ay), a[b][0]);
+          a[b][1] = xsimd::fma(f, xsimd::fms(dz, ax, dx * az), a[b][1]);
+          a[b][2] = xsimd::fma(f, xsimd::fms(dx, ay, dy * ax), a[b][2]);
+        } else {
+          const batch df = st[b].df;
           // c = r x alpha
           const batch cx = xsimd::fms(dy, az, dz * ay);
           const batch cy = xsimd::fms(dz, ax, dx * az);
           const batch cz = xsimd::fms(dx, ay, dy * ax);
-          acc[b][0] = xsimd::fma(kf.f, cx, acc[b][0]);
-          acc[b][1] = xsimd::fma(kf.f, cy, acc[b][1]);
-          acc[b][2] = xsimd::fma(kf.f, cz, acc[b][2]);
-          acc[b][3] = xsimd::fma(kf.f, ax, acc[b][3]);
-          acc[b][4] = xsimd::fma(kf.f, ay, acc[b][4]);
-          acc[b][5] = xsimd::fma(kf.f, az, acc[b][5]);
-          const batch t[3] = {kf.df * cx, kf.df * cy, kf.df * cz};
+          a[b][0] = xsimd::fma(f, cx, a[b][0]);
+          a[b][1] = xsimd::fma(f, cy, a[b][1]);
+          a[b][2] = xsimd::fma(f, cz, a[b][2]);
+          a[b][3] = xsimd::fma(f, ax, a[b][3]);
+          a[b][4] = xsimd::fma(f, ay, a[b][4]);
+          a[b][5] = xsimd::fma(f, az, a[b][5]);
+          const batch t[3] = {df * cx, df * cy, df * cz};
           const batch r[3] = {dx, dy, dz};
 #pragma GCC unroll 3
           for (int i = 0; i < 3; ++i)
 #pragma GCC unroll 3
             for (int m = 0; m < 3; ++m)
-              acc[b][6 + 3 * i + m] = xsimd::fma(t[i], r[m], acc[b][6 + 3 * i + m]);
+              a[b][6 + 3 * i + m] = xsimd::fma(t[i], r[m], a[b][6 + 3 * i + m]);
         }
       }
+    };
+    pair_state st[B];
+    if constexpr (Masked) {
+      for (std::size_t j = j0; j < j1; ++j) {
+        const batch jj(S(j - jbase));
+        f_stage(j, st);
+#pragma GCC unroll 4
+        for (int b = 0; b < B; ++b) {
+          const auto keep = lane[b] != jj;
+          st[b].f = xsimd::select(keep, st[b].f, batch(S(0)));
+          if constexpr (Grad) st[b].df = xsimd::select(keep, st[b].df, batch(S(0)));
+        }
+        a_stage(j, st);
+      }
+    } else if constexpr (!Grad) {
+      for (std::size_t j = j0; j < j1; ++j) {  // pipelining measured no faster here
+        f_stage(j, st);
+        a_stage(j, st);
+      }
+    } else {
+      pair_state sn[B];
+      f_stage(j0, st);
+      std::size_t j = j0;
+      for (; j + 1 < j1; ++j) {
+        f_stage(j + 1, sn);
+        a_stage(j, st);
+#pragma GCC unroll 4
+        for (int b = 0; b < B; ++b) st[b] = sn[b];
+      }
+      a_stage(j, st);
     }
+#pragma GCC unroll 4
+    for (int b = 0; b < B; ++b)
+#pragma GCC unroll 15
+      for (int c = 0; c < NC; ++c) acc[b][c] = a[b][c];
   }
 };
 
@@ -439,18 +500,34 @@ std::vector<std::uint32_t> morton_order(const target_view<S>& t) {
     v = (v | (v << 2)) & 0x09249249ull;
     return v;
   };
-  std::vector<std::uint64_t> key(n);
+  std::vector<std::uint32_t> key(n);
   for (std::size_t i = 0; i < n; ++i) {
     std::uint64_t m = 0;
     for (int d = 0; d < 3; ++d) {
       const double u = std::clamp((double(c[d][i]) - double(lo[d])) * scale, 0.0, 1023.0);
       m |= spread(std::uint64_t(u)) << d;
     }
-    key[i] = (m << 32) | std::uint64_t(i);
+    key[i] = std::uint32_t(m);  // 30 bits
   }
-  std::sort(key.begin(), key.end());
-  std::vector<std::uint32_t> perm(n);
-  for (std::size_t i = 0; i < n; ++i) perm[i] = std::uint32_t(key[i] & 0xFFFFFFFFull);
+  // Stable LSD radix sort of (code, index) by the 30-bit code, 3 passes of 10 bits (ties keep
+  // index order, as a comparison sort of (code, index) would; with the codes, ~3x faster than the
+  // std::sort it replaces, which was ~1 % of a 16k-particle call, serial).
+  std::vector<std::uint32_t> perm(n), tmp(n), tkey(n);
+  for (std::size_t i = 0; i < n; ++i) perm[i] = std::uint32_t(i);
+  std::vector<std::size_t> count(1025);
+  for (int pass = 0; pass < 3; ++pass) {
+    const int shift = 10 * pass;
+    std::fill(count.begin(), count.end(), std::size_t(0));
+    for (std::size_t i = 0; i < n; ++i) ++count[((key[i] >> shift) & 1023u) + 1];
+    for (std::size_t b = 0; b < 1024; ++b) count[b + 1] += count[b];
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t d = count[(key[i] >> shift) & 1023u]++;
+      tmp[d] = perm[i];
+      tkey[d] = key[i];
+    }
+    perm.swap(tmp);
+    key.swap(tkey);
+  }
   return perm;
 }
 
