@@ -213,9 +213,7 @@ struct target_block {
 
   /// Adds sources [j0, j1). Masked: the source whose index equals the target index is skipped
   /// (self-interaction); jbase is the global index of lane 0 of batch 0. Targets and
-  /// accumulators in locals, as in centred_block::run; with the gradient, unmasked ranges are
-  /// software-pipelined over sources (distance and kernel factors of source j + 1 formed while
-  /// source j is accumulated: 3-4 % faster).
+  /// accumulators in locals, as in centred_block::run.
   template <bool Masked>
   AZIMUTH_VPM_INLINE void run(const source_pack<S>& s, const centred_sources<S>& /*unused*/,
                               std::size_t j0, std::size_t j1, std::size_t jbase) noexcept {
@@ -311,22 +309,13 @@ struct target_block {
         }
         a_stage(j, st);
       }
-    } else if constexpr (!Grad) {
-      for (std::size_t j = j0; j < j1; ++j) {  // pipelining measured no faster here
+    } else {
+      // plain loop: software pipelining (as in centred_block) measured slower here, 0.60 -> 0.49
+      // of the peak for the float gradient in the driver (faster on the loop alone)
+      for (std::size_t j = j0; j < j1; ++j) {
         f_stage(j, st);
         a_stage(j, st);
       }
-    } else {
-      pair_state sn[B];
-      f_stage(j0, st);
-      std::size_t j = j0;
-      for (; j + 1 < j1; ++j) {
-        f_stage(j + 1, sn);
-        a_stage(j, st);
-#pragma GCC unroll 4
-        for (int b = 0; b < B; ++b) st[b] = sn[b];
-      }
-      a_stage(j, st);
     }
 #pragma GCC unroll 4
     for (int b = 0; b < B; ++b)
