@@ -34,6 +34,7 @@ foreach(isa IN LISTS AZIMUTH_TEST_ISA_VARIANTS)
     target_link_libraries(${name} PRIVATE azimuth::azimuth azimuth_warnings azimuth_catch_main
                                           Catch2::Catch2)
     target_compile_options(${name} PRIVATE ${azimuth_isa_${isa}})
+    target_compile_definitions(${name} PRIVATE AZIMUTH_TEST_ISA_VARIANT)
     add_test(NAME ${name} COMMAND ${name})
   endif()
 endforeach()

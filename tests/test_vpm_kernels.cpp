@@ -10,6 +10,15 @@
 #include "azimuth/wake/vortex_particles/induction_reference.hpp"
 #include "azimuth/wake/vortex_particles/induction_simd.hpp"
 
+// Kernels under test. The AVX2 / AVX-512 builds of this file (AZIMUTH_TEST_ISA_VARIANT) take the
+// default kernel and the Gaussian (xsimd exp/erf) only, to keep compile time down; the baseline
+// build takes all four.
+#if defined(AZIMUTH_TEST_ISA_VARIANT)
+#define AZIMUTH_TEST_KERNELS winckelmans_leonard, gaussian
+#else
+#define AZIMUTH_TEST_KERNELS singular, rosenhead_moore, winckelmans_leonard, gaussian
+#endif
+
 namespace {
 
 using namespace azimuth::vpm;
@@ -156,8 +165,8 @@ int kernel_id() {
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("SIMD induction matches the scalar reference", "[vpm][kernels]", singular,
-                   rosenhead_moore, winckelmans_leonard, gaussian) {
+TEMPLATE_TEST_CASE("SIMD induction matches the scalar reference", "[vpm][kernels]",
+                   AZIMUTH_TEST_KERNELS) {
   AZIMUTH_REQUIRE_ISA();
   SECTION("double") {
     compare_simd_reference<TestType, double, double>(1e-12);
@@ -197,8 +206,7 @@ TEMPLATE_TEST_CASE("SIMD velocity on dense fields (centred blocks) matches the r
       }
 }
 
-TEMPLATE_TEST_CASE("coincident particles give no NaN", "[vpm][kernels]", singular, rosenhead_moore,
-                   winckelmans_leonard, gaussian) {
+TEMPLATE_TEST_CASE("coincident particles give no NaN", "[vpm][kernels]", AZIMUTH_TEST_KERNELS) {
   AZIMUTH_REQUIRE_ISA();
   // 19 particles, each position used twice (pairs of coincident particles), and targets that
   // sit exactly on sources.
@@ -246,7 +254,7 @@ TEMPLATE_TEST_CASE("coincident particles give no NaN", "[vpm][kernels]", singula
 }
 
 TEMPLATE_TEST_CASE("single-particle velocity matches the kernel's closed form", "[vpm][kernels]",
-                   singular, rosenhead_moore, winckelmans_leonard, gaussian) {
+                   AZIMUTH_TEST_KERNELS) {
   AZIMUTH_REQUIRE_ISA();
   // Source at the origin with alpha = Gamma e_z; target at r e_x (+ a small tilt): with
   // r x alpha = (0, -r Gamma, 0), u = (0, Gamma g(rho) / (4 pi r^2), 0).
@@ -292,7 +300,7 @@ TEST_CASE("Gaussian kernel tends to its core limit as r -> 0", "[vpm][kernels]")
 }
 
 TEMPLATE_TEST_CASE("velocity gradient matches central differences of the velocity",
-                   "[vpm][kernels]", singular, rosenhead_moore, winckelmans_leonard, gaussian) {
+                   "[vpm][kernels]", AZIMUTH_TEST_KERNELS) {
   AZIMUTH_REQUIRE_ISA();
   const particles<double> p(60, 11);
   const particles<double> t(9, 12);

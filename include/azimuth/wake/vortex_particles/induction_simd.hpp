@@ -629,8 +629,8 @@ void induce_velocity_sorted(const source_view<S>& sv, const target_view<S>& tgt_
   // 4.6e-6) for ~2 % of the time.
   using AS = std::conditional_t<is_double, A, double>;
   constexpr std::size_t chunk = is_double ? std::size_t(-1) : std::size_t(AZIMUTH_VPM_CHUNK_FLOAT);
-  // sources per tile of the centred blocks (float: the chunk; double: 256, ~22 KB of tile data)
-  constexpr std::size_t tile = is_double ? std::size_t(256) : chunk;
+  // sources per tile of the centred blocks (float: the chunk; double: 512, 28 KB of tile data)
+  constexpr std::size_t tile = is_double ? std::size_t(512) : chunk;
   const AS kpi = AS(-1.0 / (4.0 * std::numbers::pi));
 
   const std::size_t n = tgt_in.n;
