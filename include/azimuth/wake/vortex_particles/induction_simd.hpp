@@ -833,12 +833,14 @@ void induce_velocity_sorted(const source_view<S>& sv, const target_view<S>& tgt_
 /// Velocity (and, if out.has_gradient(), velocity gradient grad[3a + b] = du_a/dx_b) induced at
 /// every target by all sources; same definitions, units and frames as induce_reference.
 /// SIMD over targets (xsimd::batch<S> of the compile target: SSE2, AVX2, AVX-512), each source
-/// broadcast once per block of target batches (velocity: 4 batches, gradient: 1); remainder targets
-/// are padded in a local buffer (nothing is read past the arrays); OpenMP over target blocks with
-/// opt.threads threads (0 = all). Each target's sum runs in a fixed source order, so results do not
-/// depend on the thread count. S = float or double (pair arithmetic in S); A = S, or A = double
-/// with S = float: float partial sums over chunks of sources (512 direct, AZIMUTH_VPM_CHUNK_FLOAT
-/// on the sorted velocity path), accumulated in double.
+/// broadcast once per block of target batches (sorted velocity: 2 batches, unsorted velocity: 4,
+/// gradient: 1). Velocity with >= 64 sources (kernels with the q form) runs on Morton-ordered
+/// targets in the centred formulation where blocks are compact (docs/vortex_kernels.md). Remainder
+/// targets are padded in a local buffer (nothing is read past the arrays); OpenMP over target
+/// blocks with opt.threads threads (0 = all). Each target's sum runs in a fixed source order, so
+/// results do not depend on the thread count. S = float or double (pair arithmetic in S); A = S, or
+/// A = double with S = float: float partial sums over chunks of sources (512 direct,
+/// AZIMUTH_VPM_CHUNK_FLOAT on the sorted velocity path), accumulated in double.
 template <class Kernel, class S, class A = S>
 requires regularization<Kernel>
 void induce_simd(const source_view<S>& src, const target_view<S>& tgt, induced_view<A> out,
