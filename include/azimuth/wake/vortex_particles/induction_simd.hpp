@@ -186,6 +186,8 @@ template <class Kernel, bool Grad, bool Sym, int B, class S>
 struct target_block {
   using batch = xsimd::batch<S>;
   static constexpr std::size_t W = batch::size;
+  static constexpr int NB = B;              ///< target batches
+  static constexpr std::size_t NT = B * W;  ///< targets
   static constexpr int NC = Grad ? 15 : 3;  ///< accumulators per batch
   static constexpr bool q_form = has_q_form<Kernel, batch>;
   static constexpr bool q_pre = !Grad && !Sym && has_q_pre_form<Kernel, batch>;
@@ -336,6 +338,8 @@ template <class Kernel, bool Sym, bool Expanded, int B, class S>
 struct centred_block {
   using batch = xsimd::batch<S>;
   static constexpr std::size_t W = batch::size;
+  static constexpr int NB = B;              ///< target batches
+  static constexpr std::size_t NT = B * W;  ///< targets
   static constexpr int NC = 6;
   static constexpr bool q_pre = !Sym && has_q_pre_form<Kernel, batch>;
   static_assert(has_q_form<Kernel, batch>, "centred blocks need the q form");
@@ -467,6 +471,31 @@ struct centred_block {
   }
 };
 
+/// Sources [c0, c1) on a register block (its accumulators zeroed first) whose targets are
+/// [i0, i0 + nt); with self, the sources of the same indices take the masked loop. The block's
+/// partial sums are then added into sum[q][l] (type A: S, or double for float partial sums).
+template <class Blk, class S, class A>
+AZIMUTH_VPM_INLINE void sweep_sources(Blk& blk, const source_pack<S>& src,
+                                      const centred_sources<S>& cs, std::size_t c0, std::size_t c1,
+                                      std::size_t i0, std::size_t nt, bool self,
+                                      A (&sum)[Blk::NC][Blk::NT]) noexcept {
+  std::size_t lo = src.n, hi = src.n;
+  if (self && i0 < src.n) {
+    lo = i0;
+    hi = std::min(i0 + nt, src.n);
+  }
+  const std::size_t a = std::clamp(lo, c0, c1), e = std::clamp(hi, c0, c1);
+  blk.zero();
+  blk.template run<false>(src, cs, c0, a, i0);
+  blk.template run<true>(src, cs, a, e, i0);
+  blk.template run<false>(src, cs, e, c1, i0);
+  alignas(64) S tmp[Blk::NT];
+  for (int q = 0; q < Blk::NC; ++q) {
+    for (int b = 0; b < Blk::NB; ++b) blk.acc[b][q].store_aligned(tmp + std::size_t(b) * Blk::W);
+    for (std::size_t l = 0; l < Blk::NT; ++l) sum[q][l] += A(tmp[l]);
+  }
+}
+
 /// Morton (Z-order) permutation of the targets on a 2^10 grid over their bounding box; ties
 /// broken by index (deterministic).
 template <class S>
@@ -564,25 +593,10 @@ void induce_simd_impl(const source_pack<S>& src, const target_view<S>& tgt, indu
       }
       blk.load(lx, ly, lz, bs, bl);
     }
-    // Self: sources [lo, hi) overlap this block's targets and take the masked path.
-    std::size_t lo = src.n, hi = src.n;
-    if (self && i0 < src.n) {
-      lo = i0;
-      hi = std::min(i0 + nt, src.n);
-    }
     alignas(64) A sum[NC][T] = {};
     for (std::size_t c0 = 0; c0 < src.n;) {
       const std::size_t c1 = (src.n - c0 > chunk) ? c0 + chunk : src.n;
-      blk.zero();
-      const std::size_t a = std::clamp(lo, c0, c1), e = std::clamp(hi, c0, c1);
-      blk.template run<false>(src, none, c0, a, i0);
-      blk.template run<true>(src, none, a, e, i0);
-      blk.template run<false>(src, none, e, c1, i0);
-      alignas(64) S tmp[T];
-      for (int q = 0; q < NC; ++q) {
-        for (int b = 0; b < B; ++b) blk.acc[b][q].store_aligned(tmp + b * W);
-        for (std::size_t l = 0; l < T; ++l) sum[q][l] += A(tmp[l]);
-      }
+      sweep_sources(blk, src, none, c0, c1, i0, nt, self, sum);
       c0 = c1;
     }
     for (std::size_t l = 0; l < nt; ++l) {
@@ -724,26 +738,6 @@ void induce_velocity_sorted(const source_view<S>& sv, const target_view<S>& tgt_
         }
       }
     };
-    // sources [c0, c1) on a block whose accumulators were zeroed, masking the self range, then the
-    // block's partial sums added into sum (in AS)
-    auto sweep = [&](auto& blk, auto& sum, std::size_t i0, std::size_t nt, std::size_t c0,
-                     std::size_t c1) {
-      std::size_t lo = src.n, hi = src.n;
-      if (self && i0 < src.n) {
-        lo = i0;
-        hi = std::min(i0 + nt, src.n);
-      }
-      const std::size_t a = std::clamp(lo, c0, c1), e = std::clamp(hi, c0, c1);
-      blk.template run<false>(src, cs, c0, a, i0);
-      blk.template run<true>(src, cs, a, e, i0);
-      blk.template run<false>(src, cs, e, c1, i0);
-      using blk_type = std::remove_reference_t<decltype(blk)>;
-      alignas(64) S tmp[TC];
-      for (int q = 0; q < blk_type::NC; ++q) {
-        for (int b = 0; b < BC; ++b) blk.acc[b][q].store_aligned(tmp + std::size_t(b) * W);
-        for (std::size_t l = 0; l < TC; ++l) sum[q][l] += AS(tmp[l]);
-      }
-    };
     // Centred: the register blocks of targets [s0, s1) about c. Tiled over the sources: each tile's
     // per-source data is prepared right before all blocks sweep it, so it is read back from L1
     // (prepared whole, its 7 arrays stream through L2 and cost ~6 % of the time in float).
@@ -764,8 +758,7 @@ void induce_velocity_sorted(const source_view<S>& sv, const target_view<S>& tgt_
         prepare(c, c0, c1);
         for (std::size_t k = 0; k < nbk; ++k) {
           const std::size_t i0 = s0 + k * TC;
-          blk[k].zero();
-          sweep(blk[k], sum[k], i0, std::min(TC, s1 - i0), c0, c1);
+          sweep_sources(blk[k], src, cs, c0, c1, i0, std::min(TC, s1 - i0), self, sum[k]);
         }
         c0 = c1;
       }
@@ -790,8 +783,7 @@ void induce_velocity_sorted(const source_view<S>& sv, const target_view<S>& tgt_
       alignas(64) AS sum[3][TC] = {};
       for (std::size_t j0 = 0; j0 < src.n;) {
         const std::size_t j1 = (src.n - j0 > chunk) ? j0 + chunk : src.n;
-        blk.zero();
-        sweep(blk, sum, i0, nt, j0, j1);
+        sweep_sources(blk, src, cs, j0, j1, i0, nt, self, sum);
         j0 = j1;
       }
       for (std::size_t l = 0; l < nt; ++l) {
