@@ -77,14 +77,18 @@ struct source_pack {
 
 /// Per-block source data of the centred velocity formulation, relative to the block centre c:
 /// beta_j = (x_j - c) x alpha_j and, for the expanded distance, p_j = x_j - c and
-/// k_j = |p_j|^2 + s_j^2 (staggered after the 8 arrays of source_pack).
+/// k_j = |p_j|^2 + s_j^2 (staggered after the 8 arrays of source_pack). Holds one tile of
+/// sources, [base, base + capacity): entry j - base is source j. Reused at the same addresses
+/// for every tile, the arrays stay in L1/L2 instead of streaming fresh lines (write-allocate)
+/// for each tile.
 template <class S>
 struct centred_sources {
   staggered_arrays<S> mem;
   S *bx = nullptr, *by = nullptr, *bz = nullptr, *px = nullptr, *py = nullptr, *pz = nullptr,
     *k = nullptr;
-  void init(std::size_t n_pad, bool expanded) {
-    mem.init(expanded ? 7 : 3, n_pad, 8);
+  std::size_t base = 0;  ///< index of the first source held
+  void init(std::size_t capacity, bool expanded) {
+    mem.init(expanded ? 7 : 3, capacity, 8);
     S** p[7] = {&bx, &by, &bz, &px, &py, &pz, &k};
     for (std::size_t i = 0; i < (expanded ? 7u : 3u); ++i) *p[i] = mem[i];
   }
@@ -380,6 +384,7 @@ struct centred_block {
   AZIMUTH_VPM_INLINE void run(const source_pack<S>& s, const centred_sources<S>& cs, std::size_t j0,
                               std::size_t j1, std::size_t jbase) noexcept {
     if (j1 <= j0) return;
+    const std::size_t o = cs.base;  // cs holds the tile: source j at j - o
     batch px[B], py[B], pz[B], pa[B], ps2[B], a[B][NC];
 #pragma GCC unroll 4
     for (int b = 0; b < B; ++b) {
@@ -396,9 +401,10 @@ struct centred_block {
 #pragma GCC unroll 4
       for (int b = 0; b < B; ++b) {
         if constexpr (Expanded) {
-          q[b] = xsimd::fma(pz[b], batch(cs.pz[j]),
-                            xsimd::fma(py[b], batch(cs.py[j]),
-                                       xsimd::fma(px[b], batch(cs.px[j]), pa[b] + batch(cs.k[j]))));
+          q[b] = xsimd::fma(
+              pz[b], batch(cs.pz[j - o]),
+              xsimd::fma(py[b], batch(cs.py[j - o]),
+                         xsimd::fma(px[b], batch(cs.px[j - o]), pa[b] + batch(cs.k[j - o]))));
         } else {
           const batch dx = px[b] - batch(s.x[j]), dy = py[b] - batch(s.y[j]),
                       dz = pz[b] - batch(s.z[j]);
@@ -425,9 +431,9 @@ struct centred_block {
         a[b][0] = xsimd::fma(f[b], batch(s.ax[j]), a[b][0]);
         a[b][1] = xsimd::fma(f[b], batch(s.ay[j]), a[b][1]);
         a[b][2] = xsimd::fma(f[b], batch(s.az[j]), a[b][2]);
-        a[b][3] = xsimd::fma(f[b], batch(cs.bx[j]), a[b][3]);
-        a[b][4] = xsimd::fma(f[b], batch(cs.by[j]), a[b][4]);
-        a[b][5] = xsimd::fma(f[b], batch(cs.bz[j]), a[b][5]);
+        a[b][3] = xsimd::fma(f[b], batch(cs.bx[j - o]), a[b][3]);
+        a[b][4] = xsimd::fma(f[b], batch(cs.by[j - o]), a[b][4]);
+        a[b][5] = xsimd::fma(f[b], batch(cs.bz[j - o]), a[b][5]);
       }
     };
     batch q[B], f[B];
@@ -675,7 +681,7 @@ void induce_velocity_sorted(const source_view<S>& sv, const target_view<S>& tgt_
 #endif
   {
     centred_sources<S> cs;
-    cs.init(src.n_pad, Expanded);
+    cs.init(std::min(tile, src.n_pad), Expanded);
     // centre c of the bounding box of targets [a, b) and whether it is compact
     auto compact = [&](std::size_t a, std::size_t b, S(&c)[3]) {
       double r2 = 0;
@@ -688,15 +694,17 @@ void induce_velocity_sorted(const source_view<S>& sv, const target_view<S>& tgt_
       }
       return AZIMUTH_VPM_CENTRED != 0 && r2 <= kappa2_smin2;
     };
-    // per-source data of the centred formulation about c, sources [j0, j1) (whole batches; the
-    // arrays are padded to n_pad)
+    // per-source data of the centred formulation about c for the tile of sources [j0, j1): j0 a
+    // multiple of the batch width, whole batches (the source arrays are padded to n_pad, the
+    // tile buffers hold min(tile, n_pad) entries)
     auto prepare = [&](const S(&c)[3], std::size_t j0, std::size_t j1) {
       // pointers in locals: stores through S* could alias the members as far as GCC knows
-      const S *sx = src.x, *sy = src.y, *sz = src.z, *sax = src.ax, *say = src.ay, *saz = src.az,
-              *ss2 = src.s2;
+      const S *sx = src.x + j0, *sy = src.y + j0, *sz = src.z + j0, *sax = src.ax + j0,
+              *say = src.ay + j0, *saz = src.az + j0, *ss2 = src.s2 + j0;
       S *bx = cs.bx, *by = cs.by, *bz = cs.bz, *px_ = cs.px, *py_ = cs.py, *pz_ = cs.pz, *pk = cs.k;
+      cs.base = j0;
       const batch cx(c[0]), cy(c[1]), cz(c[2]);
-      for (std::size_t j = j0 / W * W; j < j1; j += W) {
+      for (std::size_t j = 0; j < j1 - j0; j += W) {
         const batch px = batch::load_aligned(sx + j) - cx;
         const batch py = batch::load_aligned(sy + j) - cy;
         const batch pz = batch::load_aligned(sz + j) - cz;

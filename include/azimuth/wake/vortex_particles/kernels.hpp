@@ -169,7 +169,9 @@ struct winckelmans_leonard {
       const T g = q * y02;
       const T h = azimuth::detail::fma_(c, y02, g);
       const T p = azimuth::detail::pow_near_one<5>(g);
-      return (y02 * y0) * (h * p);
+      // (y0^3 h) P: y0^3 h forms while P's Horner chain runs, 4 cycles less latency per pair
+      // than y0^3 (h P) (measured 2-4 % faster in the pair loop, double)
+      return ((y02 * y0) * h) * p;
     }
   }
   /// f and df from q = r^2 + s^2: df = -3/2 y^7 (q + 5/2 s^2).
