@@ -132,6 +132,11 @@ struct centred_sources {
 #ifndef AZIMUTH_VPM_CHUNK_FLOAT
 #define AZIMUTH_VPM_CHUNK_FLOAT 128
 #endif
+/// Double: sources per tile of the centred blocks (the tile's 11 arrays of per-source data,
+/// 44 KB at 512, are swept by every register block of a superblock).
+#ifndef AZIMUTH_VPM_TILE_DOUBLE
+#define AZIMUTH_VPM_TILE_DOUBLE 512
+#endif
 /// Register blocks sharing one centre (and one per-block source precomputation).
 #ifndef AZIMUTH_VPM_SUPERBLOCK_FLOAT
 #define AZIMUTH_VPM_SUPERBLOCK_FLOAT 2
@@ -477,6 +482,31 @@ struct centred_block {
   }
 };
 
+/// dst[l] += v[l] for the W lanes of v, widened to A (double for float partial sums). AVX-512
+/// float -> double: two 512-bit conversions (the auto-vectorized loop uses 256-bit ones).
+template <class A, class S, class Arch>
+AZIMUTH_VPM_INLINE void add_widened(const xsimd::batch<S, Arch>& v, A* dst) noexcept {
+  constexpr std::size_t W = xsimd::batch<S, Arch>::size;
+#if defined(__AVX512F__)
+  if constexpr (std::is_same_v<S, float> && std::is_same_v<A, double> && W == 16) {
+    const __m512 r = v;
+    const __m512d lo = _mm512_cvtps_pd(_mm512_castps512_ps256(r));
+    const __m512d hi =
+        _mm512_cvtps_pd(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(r), 1)));
+    _mm512_store_pd(dst, _mm512_add_pd(_mm512_load_pd(dst), lo));
+    _mm512_store_pd(dst + 8, _mm512_add_pd(_mm512_load_pd(dst + 8), hi));
+    return;
+  }
+#endif
+  if constexpr (std::is_same_v<A, S>) {
+    (xsimd::batch<S, Arch>::load_aligned(dst) + v).store_aligned(dst);
+  } else {
+    alignas(64) S tmp[W];
+    v.store_aligned(tmp);
+    for (std::size_t l = 0; l < W; ++l) dst[l] += A(tmp[l]);
+  }
+}
+
 /// Sources [c0, c1) on a register block (its accumulators zeroed first) whose targets are
 /// [i0, i0 + nt); with self, the sources of the same indices take the masked loop. The block's
 /// partial sums are then added into sum[q][l] (type A: S, or double for float partial sums).
@@ -495,11 +525,8 @@ AZIMUTH_VPM_INLINE void sweep_sources(Blk& blk, const source_pack<S>& src,
   blk.template run<false>(src, cs, c0, a, i0);
   blk.template run<true>(src, cs, a, e, i0);
   blk.template run<false>(src, cs, e, c1, i0);
-  alignas(64) S tmp[Blk::NT];
-  for (int q = 0; q < Blk::NC; ++q) {
-    for (int b = 0; b < Blk::NB; ++b) blk.acc[b][q].store_aligned(tmp + std::size_t(b) * Blk::W);
-    for (std::size_t l = 0; l < Blk::NT; ++l) sum[q][l] += A(tmp[l]);
-  }
+  for (int q = 0; q < Blk::NC; ++q)
+    for (int b = 0; b < Blk::NB; ++b) add_widened(blk.acc[b][q], sum[q] + std::size_t(b) * Blk::W);
 }
 
 /// Morton (Z-order) permutation of the targets on a 2^10 grid over their bounding box; ties
@@ -649,8 +676,8 @@ void induce_velocity_sorted(const source_view<S>& sv, const target_view<S>& tgt_
   // 4.6e-6) for ~2 % of the time.
   using AS = std::conditional_t<is_double, A, double>;
   constexpr std::size_t chunk = is_double ? std::size_t(-1) : std::size_t(AZIMUTH_VPM_CHUNK_FLOAT);
-  // sources per tile of the centred blocks (float: the chunk; double: 512, 28 KB of tile data)
-  constexpr std::size_t tile = is_double ? std::size_t(512) : chunk;
+  // sources per tile of the centred blocks (float: the chunk; double: AZIMUTH_VPM_TILE_DOUBLE)
+  constexpr std::size_t tile = is_double ? std::size_t(AZIMUTH_VPM_TILE_DOUBLE) : chunk;
   const AS kpi = AS(-1.0 / (4.0 * std::numbers::pi));
 
   const std::size_t n = tgt_in.n;
