@@ -3,8 +3,8 @@
 // Reports interactions per second and the fraction of the measured FMA peak of the matching
 // precision (30 flops per velocity interaction, 70 per velocity+gradient interaction), for the
 // scalar reference and the SIMD kernel in float and double, on 1 thread and on all threads, and
-// the speedup of all threads over one (scaling/...). Each kernel evaluation is paired with a peak
-// measurement right after it (see bm_kernel).
+// the speedup of all threads over one (scaling/...). Each kernel evaluation is bracketed by peak
+// measurements on the same threads (see eval_with_peak).
 // Kernel: Winckelmans-Leonard (the library default), sources = targets = N, self-interaction.
 #include <benchmark/benchmark.h>
 
@@ -165,11 +165,31 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
-/// One kernel evaluation (timed), then the FMA peak on the same threads right after it, for about
-/// half the evaluation's time (2 .. 50 ms): on this shared VM the speed of a core moves by up to
-/// 2x within seconds, so each evaluation is compared with the peak of its own moment and the
-/// median of these paired ratios is reported as fraction_of_peak. Manual time: the reported time
-/// per iteration is the kernel's alone.
+/// A timed evaluation and the FMA rate of its moment on the same threads.
+struct paired_eval {
+  double dt;    ///< evaluation time [s]
+  double peak;  ///< FMA rate [flop/s]: mean of the rates measured right before and right after
+};
+
+/// Runs eval() between two FMA peak measurements on `threads` threads, each for about a quarter
+/// of the evaluation's time (2 .. 25 ms; dt_guess: the expected time, e.g. the previous
+/// evaluation's). On this shared VM a core's speed moves by up to 2x within seconds; bracketing
+/// the evaluation pairs it with the peak of its own moment more closely than one measurement after
+/// it.
+template <class S, class F>
+paired_eval eval_with_peak(F&& eval, int threads, double dt_guess) {
+  const double before = paired_peak<S>(threads, std::clamp(0.25 * dt_guess, 2e-3, 2.5e-2));
+  const auto t0 = clock_type::now();
+  eval();
+  const double dt = std::chrono::duration<double>(clock_type::now() - t0).count();
+  benchmark::ClobberMemory();
+  const double after = paired_peak<S>(threads, std::clamp(0.25 * dt, 2e-3, 2.5e-2));
+  return {dt, 0.5 * (before + after)};
+}
+
+/// Kernel evaluations, each bracketed by peak measurements (eval_with_peak); fraction_of_peak is
+/// the median of the paired ratios. Manual time: the reported time per iteration is the kernel's
+/// alone.
 template <class S>
 void bm_kernel(benchmark::State& state, bool grad, bool simd, int threads) {
   const std::size_t n = std::size_t(state.range(0));
@@ -179,22 +199,23 @@ void bm_kernel(benchmark::State& state, bool grad, bool simd, int threads) {
   opt.threads = threads;
   const double flops = grad ? 70.0 : 30.0;
   const double pairs = double(n) * double(n - 1);
-  double secs = 0;
+  double secs = 0, last = 0.04;
   long evals = 0;
   std::vector<double> ratios;
   for (auto _ : state) {
-    const auto t0 = clock_type::now();
-    if (simd)
-      induce_simd<kernel_t, S, S>(f.sources(), f.targets(), f.outputs(f.out_s, grad), opt);
-    else
-      induce_reference<kernel_t, S>(f.sources(), f.targets(), f.outputs(f.out_d, grad), opt);
-    const double dt = std::chrono::duration<double>(clock_type::now() - t0).count();
-    benchmark::ClobberMemory();
-    state.SetIterationTime(dt);
-    secs += dt;
+    const paired_eval e = eval_with_peak<S>(
+        [&] {
+          if (simd)
+            induce_simd<kernel_t, S, S>(f.sources(), f.targets(), f.outputs(f.out_s, grad), opt);
+          else
+            induce_reference<kernel_t, S>(f.sources(), f.targets(), f.outputs(f.out_d, grad), opt);
+        },
+        threads, last);
+    state.SetIterationTime(e.dt);
+    secs += e.dt;
+    last = e.dt;
     ++evals;
-    const double peak = paired_peak<S>(threads, std::clamp(0.5 * dt, 2e-3, 5e-2));
-    ratios.push_back(pairs * flops / dt / peak);
+    ratios.push_back(pairs * flops / e.dt / e.peak);
   }
   const double rate = pairs * double(evals) / secs;
   state.counters["interactions_per_s"] = benchmark::Counter(rate);
@@ -206,7 +227,7 @@ void bm_kernel(benchmark::State& state, bool grad, bool simd, int threads) {
 }
 
 /// Thread scaling in one benchmark: each iteration evaluates the SIMD kernel on 1 thread and on
-/// `threads` threads back to back, each followed by the FMA peak on as many threads, and records
+/// `threads` threads back to back, each bracketed by the FMA peak on as many threads, and records
 /// speedup = t_1 / t_n and the machine's own peak_speedup = peak_n / peak_1 at that moment (on
 /// this VM the second core is often shared with another guest, which no code can scale past);
 /// speedup_normalized = speedup * threads / peak_speedup. Medians over the iterations.
@@ -215,22 +236,24 @@ void bm_scaling(benchmark::State& state, bool grad, int threads) {
   const std::size_t n = std::size_t(state.range(0));
   field<S> f(n);
   std::vector<double> speedups, peak_speedups, normalized;
+  double last[2] = {0.04, 0.04};
   for (auto _ : state) {
-    double dt[2], peak[2];
+    paired_eval e[2];
     for (int k = 0; k < 2; ++k) {
       induction_options opt;
       opt.self = true;
       opt.threads = k == 0 ? 1 : threads;
-      const auto t0 = clock_type::now();
-      induce_simd<kernel_t, S, S>(f.sources(), f.targets(), f.outputs(f.out_s, grad), opt);
-      dt[k] = std::chrono::duration<double>(clock_type::now() - t0).count();
-      benchmark::ClobberMemory();
-      peak[k] = paired_peak<S>(opt.threads, std::clamp(0.5 * dt[k], 2e-3, 5e-2));
+      e[k] = eval_with_peak<S>(
+          [&] {
+            induce_simd<kernel_t, S, S>(f.sources(), f.targets(), f.outputs(f.out_s, grad), opt);
+          },
+          opt.threads, last[k]);
+      last[k] = e[k].dt;
     }
-    state.SetIterationTime(dt[0] + dt[1]);
-    speedups.push_back(dt[0] / dt[1]);
-    peak_speedups.push_back(peak[1] / peak[0]);
-    normalized.push_back(dt[0] / dt[1] * threads * peak[0] / peak[1]);
+    state.SetIterationTime(e[0].dt + e[1].dt);
+    speedups.push_back(e[0].dt / e[1].dt);
+    peak_speedups.push_back(e[1].peak / e[0].peak);
+    normalized.push_back(e[0].dt / e[1].dt * threads * e[0].peak / e[1].peak);
   }
   state.counters["speedup"] = benchmark::Counter(median(speedups));
   state.counters["peak_speedup"] = benchmark::Counter(median(peak_speedups));
@@ -290,7 +313,19 @@ void register_precision() {
 int main(int argc, char** argv) {
   register_precision<float>();
   register_precision<double>();
-  benchmark::Initialize(&argc, argv);
+  // default --benchmark_min_time=1 (s per benchmark): 5+ paired samples for the medians at 16k in
+  // double (the library default, 0.5 s, gives 2-3); set here rather than with MinTime(), which
+  // would add "min_time:..." to the benchmark names
+  std::vector<char*> args(argv, argv + argc);
+  std::string min_time = "--benchmark_min_time=1";
+  if (std::none_of(args.begin(), args.end(), [](const char* a) {
+        return std::string(a).rfind("--benchmark_min_time", 0) == 0;
+      }))
+    args.insert(args.begin() + 1, min_time.data());
+  int nargs = int(args.size());
+  benchmark::Initialize(&nargs, args.data());
+  argc = nargs;
+  argv = args.data();
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   std::printf("per-core FMA peak: float %.1f GFLOP/s, double %.1f GFLOP/s (%zu/%zu lanes)\n",
               per_core_peak<float>() * 1e-9, per_core_peak<double>() * 1e-9,
