@@ -190,14 +190,14 @@ inline batch pair_velocity_factor(const batch& rq, const batch& s2, const batch&
 /// Register-blocked inner loop of the direct formulation: B batches of W targets (W = batch
 /// width) against a range of sources, each source broadcast once and used by all B batches;
 /// accumulators stay in registers. Velocity: sum f r x alpha (3 accumulators); gradient: u (3),
-/// sum f alpha (3), sum df c_i r_m (9), with c = r x alpha.
+/// sum f alpha (3), sum df c_i r_m (8 of the 9: the trace is zero), with c = r x alpha.
 template <class Kernel, bool Grad, bool Sym, int B, class S>
 struct target_block {
   using batch = xsimd::batch<S>;
   static constexpr std::size_t W = batch::size;
   static constexpr int NB = B;              ///< target batches
   static constexpr std::size_t NT = B * W;  ///< targets
-  static constexpr int NC = Grad ? 15 : 3;  ///< accumulators per batch
+  static constexpr int NC = Grad ? 14 : 3;  ///< accumulators per batch
   static constexpr bool q_form = has_q_form<Kernel, batch>;
   static constexpr bool q_pre = !Grad && !Sym && has_q_pre_form<Kernel, batch>;
 
@@ -299,11 +299,11 @@ struct target_block {
           a[b][5] = xsimd::fma(f, az, a[b][5]);
           const batch t[3] = {df * cx, df * cy, df * cz};
           const batch r[3] = {dx, dy, dz};
-#pragma GCC unroll 3
-          for (int i = 0; i < 3; ++i)
-#pragma GCC unroll 3
-            for (int m = 0; m < 3; ++m)
-              a[b][6 + 3 * i + m] = xsimd::fma(t[i], r[m], a[b][6 + 3 * i + m]);
+          // sum df c_i r_m without (i, m) = (z, z): c . r = (r x alpha) . r = 0, so the trace
+          // vanishes and the driver forms the zz entry from the xx and yy ones (saves an FMA
+          // and an accumulator register per pair)
+#pragma GCC unroll 8
+          for (int q = 0; q < 8; ++q) a[b][6 + q] = xsimd::fma(t[q / 3], r[q % 3], a[b][6 + q]);
         }
       }
     };
@@ -641,8 +641,10 @@ void induce_simd_impl(const source_pack<S>& src, const target_view<S>& tgt, indu
         // grad_im = k (2 sum df c_i r_m + f eps_imk alpha_k)
         const A ax = sum[3][l], ay = sum[4][l], az = sum[5][l];
         const A eps[9] = {0, az, -ay, -az, 0, ax, ay, -ax, 0};
-        for (int q = 0; q < 9; ++q)
+        for (int q = 0; q < 8; ++q)
           out.grad[std::size_t(q)][i] = k * (A(2) * sum[6 + q][l] + eps[q]);
+        // trace-free: sum df c_z r_z = -(sum df c_x r_x + sum df c_y r_y)
+        out.grad[8][i] = k * (A(-2) * (sum[6][l] + sum[10][l]) + eps[8]);
       }
     }
   }
