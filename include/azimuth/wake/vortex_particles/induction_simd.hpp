@@ -680,6 +680,9 @@ void induce_velocity_sorted(const source_view<S>& sv, const target_view<S>& tgt_
   constexpr std::size_t chunk = is_double ? std::size_t(-1) : std::size_t(AZIMUTH_VPM_CHUNK_FLOAT);
   // sources per tile of the centred blocks (float: the chunk; double: AZIMUTH_VPM_TILE_DOUBLE)
   constexpr std::size_t tile = is_double ? std::size_t(AZIMUTH_VPM_TILE_DOUBLE) : chunk;
+  static_assert(tile % W == 0,
+                "AZIMUTH_VPM_TILE_DOUBLE / AZIMUTH_VPM_CHUNK_FLOAT must be a "
+                "multiple of the batch width (tiles start on whole batches)");
   const AS kpi = AS(-1.0 / (4.0 * std::numbers::pi));
 
   const std::size_t n = tgt_in.n;
