@@ -460,7 +460,7 @@ class field_integrator {
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c)
           g(r, c) = double(ws_.grad[3 * r + c][i]) + ws_.egrad[3 * r + c][i];
-      vec3 a(double(ax[i]), double(ay[i]), double(az[i]));
+      vec3 a{double(ax[i]), double(ay[i]), double(az[i])};
       if (first && p_.relaxation > 0) {
         // the particles' own vorticity: the external velocity (e.g. blades' bound vortices)
         // is not vorticity of this field
