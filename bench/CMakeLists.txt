@@ -23,9 +23,10 @@ endforeach()
 # The beam benchmark: target beam_bench (the driver examples/beam owns the target name "beam"),
 # built as build/bench/beam.
 add_executable(beam_bench ${CMAKE_CURRENT_SOURCE_DIR}/beam.cpp)
-target_link_libraries(beam_bench PRIVATE azimuth::azimuth azimuth_warnings benchmark::benchmark)
+target_link_libraries(beam_bench PRIVATE azimuth::azimuth azimuth_warnings azimuth_native
+                                         benchmark::benchmark)
 # -Wno-maybe-uninitialized: GCC 12 reports a false positive inside Eigen's AVX-512 GEMM packing
 # (gemm_pack_rhs, reached through SparseLU's dense kernels) when built with -march=native.
-target_compile_options(beam_bench PRIVATE -march=native -Wno-maybe-uninitialized)
+target_compile_options(beam_bench PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 set_target_properties(beam_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                                             OUTPUT_NAME beam)

@@ -7,6 +7,12 @@
 set(AZIMUTH_FUZZ_ENGINE "driver" CACHE STRING "driver (seeded mutation loop) or libfuzzer (clang)")
 set_property(CACHE AZIMUTH_FUZZ_ENGINE PROPERTY STRINGS driver libfuzzer)
 set(AZIMUTH_FUZZ_RUNS 3000 CACHE STRING "mutated inputs per fuzz target in ctest")
+if(NOT AZIMUTH_FUZZ_ENGINE STREQUAL "libfuzzer")
+  # the mutation driver, compiled once for every target
+  add_library(azimuth_fuzz_driver OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/driver.cpp)
+  target_link_libraries(azimuth_fuzz_driver PRIVATE azimuth::azimuth azimuth_warnings)
+  target_include_directories(azimuth_fuzz_driver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
 
 # azimuth_add_fuzz_target(<name> <source> SEEDS <file or directory>... [GLOB <pattern>...])
 #   builds fuzz_<name> and adds the ctest fuzz_<name>: the seeds (files, or every file of the
@@ -48,7 +54,7 @@ function(azimuth_add_fuzz_target name source)
              COMMAND ${target} -runs=${AZIMUTH_FUZZ_RUNS} -seed=1 -timeout=10 -max_len=16384
                      -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${target}- ${scratch} ${corpus})
   else()
-    target_sources(${target} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/driver.cpp)
+    target_link_libraries(${target} PRIVATE azimuth_fuzz_driver)
     add_test(NAME ${target}
              COMMAND ${target} --runs ${AZIMUTH_FUZZ_RUNS} --seed 1 --timeout-ms 2000
                      --save ${CMAKE_CURRENT_BINARY_DIR}/${target}-crash-input ${corpus})

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "azimuth/detail/sanitizer.hpp"
 #include "azimuth/airfoil/airfoil.hpp"
 #include "azimuth/analysis/revolution.hpp"
 #include "azimuth/control/trim.hpp"
@@ -29,7 +30,7 @@
 // AddressSanitizer, whose own operator new serves some allocations that the replaced delete
 // would then free (alloc-dealloc-mismatch): there the counts are not taken and the count checks
 // are skipped (they run in the Release build of the same test).
-#if defined(__SANITIZE_ADDRESS__)
+#if AZIMUTH_ASAN
 #define AZIMUTH_TEST_COUNTS_ALLOCATIONS 0
 #else
 #define AZIMUTH_TEST_COUNTS_ALLOCATIONS 1

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <vector>
 
+#include "azimuth/detail/sanitizer.hpp"
 #include "azimuth/wake/vortex_particles/dynamics.hpp"
 #include "azimuth/wake/vortex_particles/evaluators.hpp"
 #include "azimuth/wake/vortex_particles/particle_field.hpp"
@@ -15,7 +16,7 @@ using namespace azimuth::vpm;
 namespace {
 
 // the sanitizer build runs ~30x slower: a third of the particles
-#if defined(__SANITIZE_ADDRESS__)
+#if AZIMUTH_ASAN
 constexpr int scale = 3;
 #else
 constexpr int scale = 1;

@@ -9,6 +9,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "azimuth/detail/sanitizer.hpp"
 #include "azimuth/wake/vortex_particles/induction_simd.hpp"
 #include "azimuth/wake/vortex_particles/treecode.hpp"
 
@@ -19,7 +20,7 @@ namespace {
 /// Problem sizes: the sanitizer build (-O1, hot loops not force-inlined) runs ~30x slower, and
 /// its checks do not need large fields, so it takes about a third of the particles (every
 /// assertion still has the far field in use: checked through tree_stats).
-#if defined(__SANITIZE_ADDRESS__)
+#if AZIMUTH_ASAN
 constexpr bool sanitized = true;
 #else
 constexpr bool sanitized = false;

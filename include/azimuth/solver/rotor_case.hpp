@@ -4,9 +4,11 @@
 
 #include <array>
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -135,15 +137,12 @@ struct rotor_case_result {
   double solidity = 0;  ///< N_b c(0.75 R) / (pi R)
 };
 
-/// Runs a case: composes rotor_solver<rigid_hinged, wake of c.wake, radial airfoils, RK4>,
-/// starts quasi-statically (hinge equilibrium; for a thrust target the collective is corrected
-/// toward it on the way), then `full_trim` with c.trim. `on_revolution(const trim_revolution&)`
-/// and `on_step(solver)` as for full_trim (on_step gets the solver of the case's wake type:
-/// take it as `const auto&`). Throws parameter_error for invalid parameters, divergence_error
-/// when the run blows up.
-template <class OnRevolution = no_observer, class OnStep = no_observer>
-rotor_case_result run_rotor_case(const rotor_case& c, OnRevolution&& on_revolution = {},
-                                 OnStep&& on_step = {}) {
+namespace detail {
+
+/// run_rotor_case's body for any observer types.
+template <class OnRevolution, class OnStep>
+rotor_case_result run_rotor_case_impl(const rotor_case& c, OnRevolution&& on_revolution,
+                                      OnStep&& on_step) {
   c.trim.validate();
   const blade::rigid_hinged blade(c.blade);
   rotor_case_result out;
@@ -161,6 +160,34 @@ rotor_case_result run_rotor_case(const rotor_case& c, OnRevolution&& on_revoluti
     return full_trim(solver, c.trim, on_revolution, on_step);
   });
   return out;
+}
+
+/// The same without a step observer, the revolution observer behind a std::function: one
+/// instantiation of the nine wakes' solvers per program, whatever the caller's observer type.
+inline rotor_case_result run_rotor_case_erased(
+    const rotor_case& c, const std::function<void(const trim_revolution&)>& on_revolution) {
+  return run_rotor_case_impl(c, on_revolution, no_observer{});
+}
+
+}  // namespace detail
+
+/// Runs a case: composes rotor_solver<rigid_hinged, wake of c.wake, radial airfoils, RK4>,
+/// starts quasi-statically (hinge equilibrium; for a thrust target the collective is corrected
+/// toward it on the way), then `full_trim` with c.trim. `on_revolution(const trim_revolution&)`
+/// and `on_step(solver)` as for full_trim (on_step gets the solver of the case's wake type:
+/// take it as `const auto&`). Throws parameter_error for invalid parameters, divergence_error
+/// when the run blows up. Without a step observer the solvers are compiled once per program
+/// (the revolution observer is called through a std::function, once per revolution).
+template <class OnRevolution = no_observer, class OnStep = no_observer>
+rotor_case_result run_rotor_case(const rotor_case& c, OnRevolution&& on_revolution = {},
+                                 OnStep&& on_step = {}) {
+  if constexpr (std::is_same_v<std::remove_cvref_t<OnStep>, no_observer>) {
+    return detail::run_rotor_case_erased(
+        c, std::function<void(const trim_revolution&)>(
+               [&on_revolution](const trim_revolution& r) { on_revolution(r); }));
+  } else {
+    return detail::run_rotor_case_impl(c, on_revolution, on_step);
+  }
 }
 
 }  // namespace azimuth

@@ -1,6 +1,7 @@
 // The instruction set of the SIMD particle code as part of its identity (an inline namespace).
 #pragma once
 
+#include "azimuth/detail/sanitizer.hpp"
 #include "azimuth/detail/simd.hpp"
 
 // Everything that instantiates the SIMD kernel (its drivers, the treecode, the evaluators) is
@@ -85,7 +86,7 @@ using simd_half_arch = simd_arch;
 // Forces inlining of the pair loops (GCC gives up on them inside the large driver functions, and
 // a call boundary sends the accumulators through memory). Not under AddressSanitizer: the
 // instrumented, force-inlined copies take minutes to compile and the checks do not need them.
-#if defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
+#if defined(__GNUC__) && !AZIMUTH_ASAN
 #define AZIMUTH_VPM_INLINE [[gnu::always_inline]] inline
 #define AZIMUTH_VPM_LAMBDA_INLINE __attribute__((always_inline))
 #else
