@@ -95,7 +95,6 @@ if(AZIMUTH_BUILD_TESTS OR AZIMUTH_BUILD_EXAMPLES)
                               COMPILE_OPTIONS "$<$<CONFIG:Debug>:-g1>")
   add_library(azimuth::beam ALIAS azimuth_beam)
 endif()
-endif()
 
 # --- install + export --------------------------------------------------------------------------
 install(TARGETS azimuth EXPORT azimuthTargets)
