@@ -10,9 +10,8 @@ option(AZIMUTH_BUILD_EXAMPLES "Build the example drivers" ${PROJECT_IS_TOP_LEVEL
 option(AZIMUTH_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" OFF)
 option(AZIMUTH_BUILD_FUZZ "Build the fuzz targets of the readers (fuzz/, ctest label fuzz)" OFF)
 option(AZIMUTH_WERROR "Treat warnings as errors in azimuth's own targets" OFF)
-option(AZIMUTH_NATIVE "Compile examples, benchmarks and tests with -march=native (but the tests \
-of the SIMD kernels' baseline build; scripts/test and scripts/demo turn it on; the library target \
-never carries -march)" OFF)
+option(AZIMUTH_NATIVE "Compile examples and benchmarks with -march=native (scripts/test and \
+scripts/demo turn it on; the library target never carries -march)" OFF)
 
 # --- dependencies (Debian 12 packages) ---------------------------------------------------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -74,26 +73,33 @@ if(AZIMUTH_BUILD_TESTS OR AZIMUTH_BUILD_EXAMPLES)
   if(TARGET tomlplusplus::tomlplusplus)
     list(APPEND azimuth_beam_sources src/beam/beam_case.cpp)
   endif()
-  # One library for the tests and the drivers. It carries azimuth_native (-march=native under
-  # AZIMUTH_NATIVE) to its users, since Eigen's fixed-size types must be laid out alike in the
-  # library and its users: the tests that check the SIMD kernels' baseline build
-  # (tests/CMakeLists.txt) do not link it.
-  add_library(azimuth_beam STATIC ${azimuth_beam_sources})
-  target_link_libraries(azimuth_beam PUBLIC azimuth::azimuth azimuth_native PRIVATE azimuth_warnings)
-  if(TARGET tomlplusplus::tomlplusplus)
-    target_link_libraries(azimuth_beam PUBLIC tomlplusplus::tomlplusplus)
+  # azimuth::beam for the tests (no -march); azimuth::beam_native for the drivers under
+  # AZIMUTH_NATIVE: Eigen's fixed-size types must be laid out alike in the library and its users.
+  set(azimuth_beam_variants azimuth_beam)
+  if(AZIMUTH_NATIVE AND AZIMUTH_BUILD_EXAMPLES)
+    list(APPEND azimuth_beam_variants azimuth_beam_native)
   endif()
-  target_compile_definitions(azimuth_beam PUBLIC AZIMUTH_BEAM_SEPARATE_COMPILATION)
-  if(AZIMUTH_NATIVE)
-    # GCC 12 false positive inside Eigen's AVX-512 GEMM packing (SparseLU) under -march=native.
-    target_compile_options(azimuth_beam PRIVATE
-                           $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
-  endif()
+  foreach(lib IN LISTS azimuth_beam_variants)
+    add_library(${lib} STATIC ${azimuth_beam_sources})
+    target_link_libraries(${lib} PUBLIC azimuth::azimuth PRIVATE azimuth_warnings)
+    if(TARGET tomlplusplus::tomlplusplus)
+      target_link_libraries(${lib} PUBLIC tomlplusplus::tomlplusplus)
+    endif()
+    target_compile_definitions(${lib} PUBLIC AZIMUTH_BEAM_SEPARATE_COMPILATION)
+  endforeach()
   # Eigen's dense EigenSolver alone is 1.8 GB of compiler memory under ASan+UBSan at -O1 with full
   # debug info (scripts/test's sanitizer build is a Debug build): line tables only there.
   set_source_files_properties(src/beam/modal_eigen.cpp PROPERTIES
                               COMPILE_OPTIONS "$<$<CONFIG:Debug>:-g1>")
   add_library(azimuth::beam ALIAS azimuth_beam)
+  if(TARGET azimuth_beam_native)
+    target_link_libraries(azimuth_beam_native PUBLIC azimuth_native)
+    # GCC 12 false positive inside Eigen's AVX-512 GEMM packing (SparseLU) under -march=native.
+    target_compile_options(azimuth_beam_native PRIVATE -Wno-maybe-uninitialized)
+    add_library(azimuth::beam_native ALIAS azimuth_beam_native)
+  else()
+    add_library(azimuth::beam_native ALIAS azimuth_beam)
+  endif()
 endif()
 
 # --- install + export --------------------------------------------------------------------------

@@ -16,8 +16,8 @@ file(RELATIVE_PATH azimuth_data_relative ${CMAKE_INSTALL_FULL_BINDIR}
      ${CMAKE_INSTALL_FULL_DATADIR}/azimuth/data)
 foreach(name IN LISTS azimuth_drivers)
   add_executable(${name} ${name}/main.cpp)
-  # the Hodges beam compiled once (top-level CMakeLists.txt; -march=native under AZIMUTH_NATIVE)
-  target_link_libraries(${name} PRIVATE azimuth::openmp azimuth_examples_common azimuth::beam
+  # the Hodges beam compiled once, for this ISA (top-level CMakeLists.txt)
+  target_link_libraries(${name} PRIVATE azimuth::openmp azimuth_examples_common azimuth::beam_native
                                         azimuth_warnings azimuth_native CLI11::CLI11)
   target_compile_definitions(${name} PRIVATE
     AZIMUTH_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

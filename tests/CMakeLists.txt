@@ -27,14 +27,8 @@ foreach(src IN LISTS azimuth_test_sources)
     continue()
   endif()
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE azimuth::openmp azimuth_examples_common
+  target_link_libraries(${name} PRIVATE azimuth::openmp azimuth_examples_common azimuth::beam
                                         azimuth_warnings azimuth_catch_main Catch2::Catch2)
-  # The SIMD kernels' baseline tests are built without -march (the instruction sets they check
-  # are chosen in the test); every other test sees the beam library and, under AZIMUTH_NATIVE, is
-  # built for this CPU as the library is.
-  if(NOT name MATCHES "^test_vpm_(kernels|isa)$")
-    target_link_libraries(${name} PRIVATE azimuth::beam)
-  endif()
   # -O2 in Release: a third less compile time than -O3 (scripts/test builds every test twice);
   # the drivers and benchmarks keep -O3.
   target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O2>)

@@ -2,6 +2,8 @@
 // iteration on the periodic solution (finite-difference Jacobian, Broyden updates between stalls).
 #pragma once
 
+#include "azimuth/detail/intrinsics.hpp"  // before Eigen: GCC 12's AVX-512 warnings off
+
 #include <Eigen/Dense>
 
 #include <algorithm>

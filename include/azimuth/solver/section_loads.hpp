@@ -3,6 +3,8 @@
 // drivers that move lifting lines themselves, e.g. a fixed wing).
 #pragma once
 
+#include "azimuth/detail/intrinsics.hpp"  // before Eigen: GCC 12's AVX-512 warnings off
+
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>

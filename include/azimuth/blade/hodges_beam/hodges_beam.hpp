@@ -1,6 +1,8 @@
 // Hodges' geometrically exact intrinsic beam, mixed form: the model, its state and its analyses.
 #pragma once
 
+#include "azimuth/detail/intrinsics.hpp"  // before Eigen: GCC 12's AVX-512 warnings off
+
 #include <Eigen/SparseLU>
 #include <complex>
 #include <concepts>

@@ -2,6 +2,8 @@
 // translation unit (header-only), or once (AZIMUTH_BEAM_SEPARATE_COMPILATION, detail/config.hpp).
 #pragma once
 
+#include "azimuth/detail/intrinsics.hpp"  // before Eigen: GCC 12's AVX-512 warnings off
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <complex>

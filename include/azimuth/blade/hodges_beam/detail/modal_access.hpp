@@ -2,6 +2,8 @@
 // eigensolvers declared, the modes assembled from them).
 #pragma once
 
+#include "azimuth/detail/intrinsics.hpp"  // before Eigen: GCC 12's AVX-512 warnings off
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <complex>

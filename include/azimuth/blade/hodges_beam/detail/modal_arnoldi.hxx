@@ -2,6 +2,8 @@
 // sparse LU solves). Compiled in every translation unit (header-only), or once (config.hpp).
 #pragma once
 
+#include "azimuth/detail/intrinsics.hpp"  // before Eigen: GCC 12's AVX-512 warnings off
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <complex>

@@ -3,6 +3,8 @@
 // (AZIMUTH_BEAM_SEPARATE_COMPILATION, config.hpp).
 #pragma once
 
+#include "azimuth/detail/intrinsics.hpp"  // before Eigen: GCC 12's AVX-512 warnings off
+
 #include <Eigen/Eigenvalues>
 #include <string>
 

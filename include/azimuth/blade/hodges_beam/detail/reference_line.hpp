@@ -2,6 +2,8 @@
 // elements.
 #pragma once
 
+#include "azimuth/detail/intrinsics.hpp"  // before Eigen: GCC 12's AVX-512 warnings off
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>

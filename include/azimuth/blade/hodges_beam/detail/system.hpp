@@ -1,6 +1,8 @@
 // Global layout, sparsity pattern and assembly of the beam's residual and Jacobians.
 #pragma once
 
+#include "azimuth/detail/intrinsics.hpp"  // before Eigen: GCC 12's AVX-512 warnings off
+
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <array>
