@@ -18,52 +18,15 @@
 
 #include "azimuth/airfoil/airfoil.hpp"
 #include "azimuth/solver/observers.hpp"
-#include "azimuth/wake/free_wake_vtk.hpp"
-#include "azimuth_examples/data_dir.hpp"
-#include "azimuth_examples/harris_rotor.hpp"
+#include "driver.hpp"
 
 using namespace azimuth;
 
 namespace {
 
-struct options {
-  std::string wake = "drees";
-  std::string trim = "thrust";
-  std::string sweep = "all";
-  std::vector<std::string> cases;  // SWEEP:N
-  int revs = 80;
-  int steps_per_rev = 36;
-  int stations = 24;
-  std::string csv, history, time_history;
-  std::string data = azimuth_examples::default_data_dir();
-  bool progress = false;
-  bool tip_loss = false;
-  int threads = 0;
-  // free vortex particle wake (--wake vpm)
-  double deg_per_step = 10;  // azimuth per time step [deg] (docs/free_wake.md, convergence)
-  wake::vortex_particles_params vpm = vpm_defaults();
-  double removal_radii = 3;         // remove particles farther than this many radii from the hub
-  double density_ramp_revs = 0;     // smooth start: density ramp [rev]
-  double inboard_cutoff_radii = 0;  // no shedding inboard of this fraction of R ...
-  double inboard_cutoff_revs = 0;   // ... during the first this many revolutions
-  double tolerance_deg = 0;         // periodicity tolerance [deg]; 0: 0.002 (frozen) or 0.02 (vpm)
-  std::string vtk;
-  int vtk_every = 0;
-  bool vpm_double = false;
-  std::string evaluator = "direct";  // 1.8x faster than the tree at <= 40k particles (free_wake.md)
-  // blade model: rigid hinged (default) or elastic hinged (Hodges beam)
-  std::string blade = "rigid";
-  double beam_stiffness_scale = 1;  // factor on the elastic blade's assumed stiffnesses
-  int beam_elements = 16;
-
-  static wake::vortex_particles_params vpm_defaults() {
-    wake::vortex_particles_params p;
-    p.particles_per_step = 2;
-    return p;
-  }
-};
-
-using point = harris::point_result;
+using harris_driver::options;
+using harris_driver::point;
+using harris_driver::runner;
 
 template <class Law>
 point run_case(const harris::test_case& c, const options& o, const airfoil::table& foil) {
@@ -106,61 +69,6 @@ point run_beam_case(const harris::test_case& c, const options& o, const airfoil:
   });
 }
 
-// Free vortex particle wake: progress line (revolution, step, particles, ms per step, ETA),
-// optional VTK output.
-template <class S, class Evaluator>
-point run_vpm_case(const harris::test_case& c, const options& o, const airfoil::table& foil) {
-  harris::run_settings rs;
-  rs.stations = o.stations;
-  rs.steps_per_revolution = static_cast<int>(std::lround(360.0 / o.deg_per_step));
-  rs.density_ramp_revs = o.density_ramp_revs;
-  auto wp = o.vpm;
-  wp.removal_distance = o.removal_radii * harris::radius;
-  wp.inboard_cutoff_radius = o.inboard_cutoff_radii * harris::radius;
-  wp.inboard_cutoff_steps = std::lround(o.inboard_cutoff_revs * rs.steps_per_revolution);
-  auto solver = harris::make_vpm_solver<S, Evaluator>(c, foil, rs, wp);
-  trim_options to = harris::trim_for(c, solver.blade().planform(), o.trim == "thrust");
-  to.max_revolutions = o.revs;
-  to.harmonic_tolerance = deg_to_rad(o.tolerance_deg > 0 ? o.tolerance_deg : 0.02);
-  to.progress = o.progress;
-  to.load_tolerance = 2e-4;
-  std::optional<time_history_writer> th;
-  if (!o.time_history.empty())
-    th.emplace(time_history_writer::for_blade<blade::rigid_hinged>(
-        o.time_history + "_" + c.sweep + "_" + std::to_string(c.index) + ".csv", harris::blades));
-  std::optional<io::vtk_series> vtk;
-  if (!o.vtk.empty()) vtk.emplace(o.vtk, "harris_" + c.sweep + "_" + std::to_string(c.index));
-  const int n = rs.steps_per_revolution;
-  const long total = static_cast<long>(o.revs + 1) * n;
-  const auto t0 = std::chrono::steady_clock::now();
-  auto on_step = [&](const auto& s) {
-    if (th) (*th)(s);
-    if (vtk && o.vtk_every > 0 && s.step_index() % o.vtk_every == 0)
-      io::write_wake_vtk(*vtk, s.time(), s.snapshot(), s.wake().field());
-    if (o.progress && s.step_index() % std::max(1, n / 4) == 0) {
-      const double el =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const double per = el / static_cast<double>(s.step_index());
-      std::fprintf(stderr,
-                   "%s:%d  rev %ld  step %ld  particles %zu  %.1f ms/step  ETA <= %.0f s  "
-                   "(circulation: %.1f iterations per solve, %ld unconverged)\n",
-                   c.sweep.c_str(), c.index, s.step_index() / n + 1, s.step_index(),
-                   s.wake().field().size(), 1e3 * per,
-                   per * static_cast<double>(total - s.step_index()),
-                   s.coupling().evaluations
-                       ? double(s.coupling().iterations) / double(s.coupling().evaluations)
-                       : 0.0,
-                   s.coupling().unconverged);
-    }
-  };
-  auto r = harris::run_point(solver, c, to, on_step);
-  r.particles = solver.wake().field().size();
-  r.steps = solver.step_index();
-  return r;
-}
-
-using runner = point (*)(const harris::test_case&, const options&, const airfoil::table&);
-
 const std::map<std::string, runner>& beam_runners() {
   static const std::map<std::string, runner> m = {
       {"uniform", &run_beam_case<wake::uniform>},
@@ -183,19 +91,13 @@ const std::map<std::string, runner>& runners() {
 }
 
 runner pick(const options& o) {
-  if (o.blade == "beam") {
-    if (o.wake == "vpm")
-      throw CLI::ValidationError("--blade",
-                                 "beam runs with the frozen inflow models, not --wake vpm");
-    return beam_runners().at(o.wake);
-  }
   if (o.wake == "vpm") {
-    if (o.evaluator == "direct")
-      return o.vpm_double ? &run_vpm_case<double, vpm::simd_evaluator>
-                          : &run_vpm_case<float, vpm::simd_evaluator>;
-    return o.vpm_double ? &run_vpm_case<double, vpm::tree_evaluator>
-                        : &run_vpm_case<float, vpm::tree_evaluator>;
+    if (o.blade == "beam" && o.vpm_double)
+      throw CLI::ValidationError("--vpm-double",
+                                 "--blade beam --wake vpm runs with float particles only");
+    return harris_driver::free_wake_runner(o);  // run_vpm.cpp
   }
+  if (o.blade == "beam") return beam_runners().at(o.wake);
   return runners().at(o.wake);
 }
 
@@ -230,10 +132,10 @@ std::vector<harris::test_case> select(const std::vector<harris::test_case>& all,
 /// is stopped keeps the points it finished; rows follow the order of completion).
 io::csv_writer open_results(const std::string& path) {
   return io::csv_writer(
-      path, {"sweep",     "case",   "mu",     "shaft_deg",    "theta75_deg",  "ct_over_sigma",
-             "beta0_deg", "a1_deg", "b1_deg", "beta1c_deg",   "beta1s_deg",   "alpha_tpp_deg",
-             "lag0_deg",  "ct",     "cq",     "flap_min_deg", "flap_max_deg", "revolutions",
-             "converged", "wake",   "seconds",      "blade"});
+      path, {"sweep",     "case",   "mu",      "shaft_deg",    "theta75_deg",  "ct_over_sigma",
+             "beta0_deg", "a1_deg", "b1_deg",  "beta1c_deg",   "beta1s_deg",   "alpha_tpp_deg",
+             "lag0_deg",  "ct",     "cq",      "flap_min_deg", "flap_max_deg", "revolutions",
+             "converged", "wake",   "seconds", "blade"});
 }
 
 void write_result(io::csv_writer& w, const point& r, const options& o) {
@@ -337,7 +239,8 @@ int main(int argc, char** argv) {
   app.add_flag("--tip-loss", o.tip_loss, "Prandtl tip loss on the frozen inflow");
   app.add_option("--blade", o.blade,
                  "rigid: rigid hinged blades (RK4); beam: elastic hinged blades on the Hodges "
-                 "beam (generalized-alpha), assumed stiffness in docs/elastic_blade.md")
+                 "beam (generalized-alpha; any --wake, float particles with vpm), assumed "
+                 "stiffness in docs/elastic_blade.md")
       ->check(CLI::IsMember({"rigid", "beam"}))
       ->capture_default_str();
   app.add_option("--beam-stiffness-scale", o.beam_stiffness_scale,

@@ -218,6 +218,33 @@ auto make_vpm_solver(const test_case& c, const airfoil::table& foil, const run_s
                       integrate::rk4{}, blades, controls_of(c), f, ss);
 }
 
+/// The solver of one test point with elastic hinged blades (elastic_blade_params, the beam's
+/// generalized-alpha scheme) and the free vortex particle wake (as make_vpm_solver: the
+/// Winckelmans-Leonard kernel, storage S, Evaluator), the .cld table, rs.steps_per_revolution.
+/// The beam's loads are evaluated at every Newton iterate of each blade with the other blades at
+/// their last poses (docs/elastic_blade.md, coupling of the blades). Those loads carry the
+/// residual of the circulation solve (up to its tolerance 1e-6, and more where it stops
+/// unconverged at the kinks of the table), which differs from iterate to iterate and stalls the
+/// beam's Newton iteration at scaled increments of 1e-7 to 1e-6 (its default tolerance is 1e-9):
+/// the beam's Newton tolerance is 1e-5 here (1e-5 of the beam's length in displacement, 1e-5
+/// rad in rotation, below 0.001 deg).
+template <class S = float, class Evaluator = vpm::tree_evaluator>
+auto make_beam_vpm_solver(const test_case& c, const airfoil::table& foil, const run_settings& rs,
+                          const wake::vortex_particles_params& wp, double stiffness_scale = 1,
+                          int elements = 16, Evaluator ev = {}) {
+  solver_settings ss;
+  ss.steps_per_revolution = rs.steps_per_revolution;
+  ss.initial_passes = 0;  // the wake starts empty: nothing to converge at t = 0
+  flight_condition f = flight(c);
+  f.density_ramp_time = rs.density_ramp_revs * 2 * pi / omega;
+  integrate::generalized_alpha ga;
+  ga.tolerance = 1e-5;
+  return rotor_solver(
+      blade::elastic_blade(elastic_blade_params(stiffness_scale, rs.stations, elements)),
+      wake::vortex_particles<vpm::winckelmans_leonard, S, Evaluator>(wp, ev), foil, ga, blades,
+      controls_of(c), f, ss);
+}
+
 /// Trim options of a test point: collective trimmed to the measured CT/sigma (converted from
 /// Harris's solidity to the planform's) when `trim`, else flown at the measured collective.
 inline trim_options trim_for(const test_case& c, const geometry::planform& p, bool trim) {
