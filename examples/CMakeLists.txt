@@ -53,8 +53,19 @@ if(AZIMUTH_BUILD_TESTS)
     add_test(NAME example_harris_beam
              COMMAND harris --blade beam --case collective:3 --trim none --stations 12
                      --beam-elements 8 --csv ${CMAKE_CURRENT_BINARY_DIR}/harris_beam_smoke.csv)
-    add_test(NAME example_harris_beam_vpm COMMAND harris --blade beam --wake vpm)
-    set_tests_properties(example_harris_beam_vpm PROPERTIES WILL_FAIL TRUE)
+    # elastic blades with the free wake: two revolutions at 30 deg per step, 8 strips, 6 elements
+    # (unconverged after two revolutions: exit 3; the result line is what is checked)
+    add_test(NAME example_harris_beam_vpm
+             COMMAND harris --blade beam --wake vpm --case collective:4 --revs 2 --deg-per-step 30
+                     --stations 8 --beam-elements 6 --beam-stiffness-scale 100
+                     --csv ${CMAKE_CURRENT_BINARY_DIR}/harris_beam_vpm_smoke.csv)
+    set_tests_properties(example_harris_beam_vpm PROPERTIES
+      PASS_REGULAR_EXPRESSION "elastic hinged blades.*wake vpm.*collective  4 0\\.0806 .* 2 NO")
+    # the beam with the free wake runs with float particles only
+    add_test(NAME example_harris_beam_vpm_double
+             COMMAND harris --blade beam --wake vpm --vpm-double --case collective:4 --revs 1)
+    set_tests_properties(example_harris_beam_vpm_double PROPERTIES
+      PASS_REGULAR_EXPRESSION "--vpm-double.*float particles only")
     add_test(NAME example_harris_bad_option COMMAND harris --wake nonsense)
     set_tests_properties(example_harris_bad_option PROPERTIES WILL_FAIL TRUE)
   endif()
