@@ -114,7 +114,7 @@ TEST_CASE("A stiff hingeless rotor is the rigid rotor with locked hinges", "[hin
   // deflections are small (tip: 3e-4 R of coning deflection in hover, 4.5e-4 R at mu = 0.2; the
   // tip twist 1e-8 rad), so the poses, and with them the strip loads, differ from those of the
   // undeformed rigid blade by about that fraction of the angle of attack: CT and CQ agree to
-  // 2e-4 of their values (measured: 6e-5 and 3e-6 in hover, 3e-5 and 2e-5 at mu = 0.2). The hub
+  // 2e-4 of their values (measured: 6e-5 and 3e-6 in hover, 3e-5 and 1e-5 at mu = 0.2). The hub
   // moment agrees to 1 % of its size: the stiff blade still flaps elastically at 1/rev
   // (tip_flap b1 = -0.9e-4 R in hover, -3.6e-4 R at mu = 0.2), and that flapping velocity
   // changes the angle of attack in quadrature with the cyclic forcing by that fraction of the
