@@ -163,8 +163,8 @@ TEST_CASE("The periodic hover state of a hingeless rotor is the beam's steady eq
   // converged solver applies to blade 1, turned into the rotating frame and applied as dead
   // loads on the same strips. The tip flap deflection and the root flap moment agree within 1 %
   // (measured: 0.10 % and 0.015 %; docs/elastic_blade.md). At the assumed stiffness itself
-  // (x 1) this hover point does not settle: the harmonics keep changing by 0.05 deg per
-  // revolution over 200 revolutions (with rho_inf 0.9 or 0.5); at x 3 it settles in 96.
+  // (x 1) the harmonics keep changing by 0.05 deg per revolution over 200 revolutions (the
+  // ringing lag mode below, with rho_inf 0.9 or 0.5); at x 3 they settle in 96.
   rotor_solver beam(blade::elastic_blade(hingeless(2)), wake::frozen<wake::uniform>(), foil(),
                     integrate::generalized_alpha{}, blades, controls_of(8, 0), flight(0),
                     settings());
@@ -206,6 +206,49 @@ TEST_CASE("The periodic hover state of a hingeless rotor is the beam's steady eq
   REQUIRE(std::abs(w_marched - w_steady) < 0.01 * std::abs(w_steady));
   REQUIRE(std::abs(m_steady) > 1.0);
   REQUIRE(std::abs(m_marched - m_steady) < 0.01 * std::abs(m_steady));
+  // The stations' poses the loads (and a free wake's lifting lines) were given are those of the
+  // deformed line: positions on the steady solution's line.
+  const auto& poses = beam.snapshot().blades[0].poses;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const double sk = eb.stations()[k].r - e;
+    INFO("station " << k << " at s = " << sk << " m");
+    REQUIRE(std::abs(poses[k].position.z() - hb.at(steady, sk).position.z()) <
+            0.01 * std::abs(w_steady));
+  }
   // and the solver's tip_flap observable is that deflection (the clamped root stays level)
   REQUIRE(res.last.find("tip_flap")->h.beta0 * radius == Approx(w_steady).epsilon(0.01));
+
+  // The stations' velocities (inertial, seen in H) are the deformed line's: their part beyond
+  // the rigid rotation Omega z x r is the rate of the marched positions in the rotating frame,
+  // by central differences over the next two steps. The clamped blade's lag mode has only the
+  // profile drag's damping: when the harmonics have settled it still rings at about 1.8/rev
+  // (lag angle 0.02 to 0.13 deg, halving in about 100 revolutions; flap +-0.005 deg), which the
+  // revolution harmonics hardly see and which gives the stations elastic velocities of 0.2 m/s at
+  // the tip. Central differences of a 1.8/rev motion at 10 deg per step err by (1.8 Omega
+  // dt)^2 / 6 = 1.6 % (measured: up to 3 %, the scheme's velocities not being exactly the rate of
+  // its displacements); required: 5 % of the elastic velocity at every station. A velocity in the
+  // wrong frame or without the rotation would be off by 100 %.
+  const double dt = 2 * pi / omega / 36;
+  const auto rotating = [&](const section_pose& sp, double psi) {
+    return vec3(rotation_z(psi).transpose() * sp.position);
+  };
+  const double psi0 = beam.blade_azimuth(0);
+  const auto before = poses;  // at t (a copy: the snapshot moves on)
+  beam.step();
+  const auto mid = beam.snapshot().blades[0].poses;  // at t + dt
+  const double psi_mid = beam.blade_azimuth(0);
+  beam.step();
+  const auto after = beam.snapshot().blades[0].poses;  // at t + 2 dt
+  const double psi_after = beam.blade_azimuth(0);
+  double largest = 0;
+  for (std::size_t k = 0; k < mid.size(); ++k) {
+    const vec3 elastic = rotation_z(psi_mid).transpose() *
+                         (mid[k].velocity - omega * vec3::UnitZ().cross(mid[k].position));
+    const vec3 rate = (rotating(after[k], psi_after) - rotating(before[k], psi0)) / (2 * dt);
+    INFO("station " << k << ": elastic velocity " << elastic.transpose()
+                    << ", rate of the positions " << rate.transpose() << " m/s");
+    REQUIRE((elastic - rate).norm() < 0.05 * rate.norm() + 1e-4);
+    largest = std::max(largest, rate.norm());
+  }
+  REQUIRE(largest > 0.01);  // the check has something to check (the ringing lag mode)
 }
