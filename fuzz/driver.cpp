@@ -26,16 +26,10 @@
 #include <unistd.h>
 #include <csignal>
 
+#include "azimuth/detail/sanitizer.hpp"
 #include "fuzz_target.hpp"
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_UNDEFINED__)
-#define AZIMUTH_FUZZ_SANITIZER 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(undefined_behavior_sanitizer)
-#define AZIMUTH_FUZZ_SANITIZER 1
-#endif
-#endif
-#ifdef AZIMUTH_FUZZ_SANITIZER
+#if AZIMUTH_ASAN || AZIMUTH_UBSAN
 #include <sanitizer/common_interface_defs.h>
 #endif
 
@@ -284,7 +278,7 @@ int main(int argc, char** argv) {
   if (seeds.empty()) return usage();
   save_path = save;
   for (int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL}) std::signal(sig, on_fatal_signal);
-#ifdef AZIMUTH_FUZZ_SANITIZER
+#if AZIMUTH_ASAN || AZIMUTH_UBSAN
   __sanitizer_set_death_callback([] { save_current(); });
 #endif
   std::signal(SIGALRM, on_alarm);

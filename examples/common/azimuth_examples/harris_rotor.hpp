@@ -202,20 +202,33 @@ auto make_beam_solver(const test_case& c, const airfoil::table& foil, const run_
       flight(c), ss);
 }
 
+/// Solver settings of a free-wake run: rs.steps_per_revolution, no start-up passes (the wake
+/// starts empty: nothing to converge at t = 0).
+inline solver_settings vpm_settings(const run_settings& rs) {
+  solver_settings ss;
+  ss.steps_per_revolution = rs.steps_per_revolution;
+  ss.initial_passes = 0;
+  return ss;
+}
+
+/// Flight condition of a free-wake run: the test point's, with the density ramped from 0 over
+/// rs.density_ramp_revs revolutions.
+inline flight_condition vpm_flight(const test_case& c, const run_settings& rs) {
+  flight_condition f = flight(c);
+  f.density_ramp_time = rs.density_ramp_revs * 2 * pi / omega;
+  return f;
+}
+
 /// The solver of one test point with the free vortex particle wake (Winckelmans-Leonard
 /// kernel, storage S, particle sums by Evaluator: the treecode above its crossover by default):
 /// rigid hinged blades, the .cld table, RK4 at rs.steps_per_revolution.
 template <class S = float, class Evaluator = vpm::tree_evaluator>
 auto make_vpm_solver(const test_case& c, const airfoil::table& foil, const run_settings& rs,
                      const wake::vortex_particles_params& wp, Evaluator ev = {}) {
-  solver_settings ss;
-  ss.steps_per_revolution = rs.steps_per_revolution;
-  ss.initial_passes = 0;  // the wake starts empty: nothing to converge at t = 0
-  flight_condition f = flight(c);
-  f.density_ramp_time = rs.density_ramp_revs * 2 * pi / omega;
   return rotor_solver(blade::rigid_hinged(blade_params(rs.stations)),
                       wake::vortex_particles<vpm::winckelmans_leonard, S, Evaluator>(wp, ev), foil,
-                      integrate::rk4{}, blades, controls_of(c), f, ss);
+                      integrate::rk4{}, blades, controls_of(c), vpm_flight(c, rs),
+                      vpm_settings(rs));
 }
 
 /// The solver of one test point with elastic hinged blades (elastic_blade_params, the beam's
@@ -232,17 +245,12 @@ template <class S = float, class Evaluator = vpm::tree_evaluator>
 auto make_beam_vpm_solver(const test_case& c, const airfoil::table& foil, const run_settings& rs,
                           const wake::vortex_particles_params& wp, double stiffness_scale = 1,
                           int elements = 16, Evaluator ev = {}) {
-  solver_settings ss;
-  ss.steps_per_revolution = rs.steps_per_revolution;
-  ss.initial_passes = 0;  // the wake starts empty: nothing to converge at t = 0
-  flight_condition f = flight(c);
-  f.density_ramp_time = rs.density_ramp_revs * 2 * pi / omega;
   integrate::generalized_alpha ga;
   ga.tolerance = 1e-5;
   return rotor_solver(
       blade::elastic_blade(elastic_blade_params(stiffness_scale, rs.stations, elements)),
       wake::vortex_particles<vpm::winckelmans_leonard, S, Evaluator>(wp, ev), foil, ga, blades,
-      controls_of(c), f, ss);
+      controls_of(c), vpm_flight(c, rs), vpm_settings(rs));
 }
 
 /// Trim options of a test point: collective trimmed to the measured CT/sigma (converted from
