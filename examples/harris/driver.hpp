@@ -36,6 +36,7 @@ struct options {
   double inboard_cutoff_radii = 0;  // no shedding inboard of this fraction of R ...
   double inboard_cutoff_revs = 0;   // ... during the first this many revolutions
   double tolerance_deg = 0;         // periodicity tolerance [deg]; 0: 0.002 (frozen) or 0.02 (vpm)
+  int average_revs = 0;  // vpm: periodicity on means of windows of N revs; 0: 5 in hover, else 1
   std::string vtk;
   int vtk_every = 0;
   bool vpm_double = false;

@@ -182,6 +182,15 @@ void print_tables(const std::vector<point>& results, const options& o) {
                 r.c.shaft_deg + rad_to_deg(f.a1), r.trim.revolutions,
                 r.trim.converged ? "yes" : "NO");
   }
+  for (const auto& r : results)
+    if (r.trim.averaged_revolutions > 1) {
+      const auto& sd = r.trim.scatter;
+      std::printf("%s:%d: means of the last %d revolutions; scatter (1 sd) beta0 %.3f a1 %.3f "
+                  "b1 %.3f deg, CT/sigma %.5f\n",
+                  r.c.sweep.c_str(), r.c.index, r.trim.averaged_revolutions,
+                  rad_to_deg(sd.flap.beta0), rad_to_deg(sd.flap.a1), rad_to_deg(sd.flap.b1),
+                  r.ct_over_sigma_scatter);
+    }
   const auto cmp = harris::compare_collective(results, o.data);
   if (cmp.rows.empty()) return;
   std::printf("\nCollective sweep vs Harris (measured) and SMARTROTOR (thesis), deg\n");
@@ -292,6 +301,12 @@ int main(int argc, char** argv) {
   fw->add_option("--tolerance-deg", o.tolerance_deg,
                  "periodicity tolerance on the harmonics [deg] (0: 0.002 frozen, 0.02 vpm)")
       ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
+  fw->add_option("--average-revs", o.average_revs,
+                 "periodicity on the means of windows of N revolutions, the tolerances widened to "
+                 "the flow's own scatter (trim_options::averaging_revolutions; 0: 5 in hover, "
+                 "where the free wake never repeats exactly, 1 in forward flight)")
+      ->check(CLI::Range(0, 40))
       ->capture_default_str();
   fw->add_flag("--vpm-double", o.vpm_double, "particles in double precision (default float)");
   fw->add_option("--evaluator", o.evaluator,

@@ -41,6 +41,8 @@ point run_vpm_case(const harris::test_case& c, const options& o, const airfoil::
   to.harmonic_tolerance = deg_to_rad(o.tolerance_deg > 0 ? o.tolerance_deg : 0.02);
   to.progress = o.progress;
   to.load_tolerance = 2e-4;
+  // hover: the free wake below the disc never repeats exactly (docs/free_wake.md, All 17 points)
+  to.averaging_revolutions = o.average_revs > 0 ? o.average_revs : (c.mu < 0.01 ? 5 : 1);
   std::optional<time_history_writer> th;
   if (!o.time_history.empty())
     th.emplace(time_history_writer::for_blade<blade_type>(

@@ -268,6 +268,7 @@ struct point_result {
   trim_result trim;
   double theta75_deg = 0;                          ///< collective flown at the end [deg]
   double ct_over_sigma = 0;                        ///< with Harris's solidity
+  double ct_over_sigma_scatter = 0;  ///< its standard deviation over trim.averaged_revolutions
   std::vector<std::pair<double, double>> history;  ///< blade 1 (psi, beta) [deg], one more rev
   double seconds = 0;                              ///< wall time of the point [s]
   std::size_t particles = 0;                       ///< free wake: particles at the end
@@ -289,6 +290,7 @@ point_result run_point(Solver& solver, const test_case& c, const trim_options& t
   r.trim = run_to_periodic(solver, to, no_observer{}, on_step);
   r.theta75_deg = rad_to_deg(r.trim.last.collective);
   r.ct_over_sigma = r.trim.last.ct_over_sigma * sigma / solidity;
+  r.ct_over_sigma_scatter = r.trim.scatter.ct_over_sigma * sigma / solidity;
   const int n = solver.settings().steps_per_revolution;
   for (int i = 0; i < n; ++i) {
     solver.step();

@@ -190,6 +190,106 @@ inline double observable_change(const revolution_summary& a, const revolution_su
   return c;
 }
 
+/// Mean and scatter of a run of revolutions (a window): what a flow that never repeats exactly
+/// (a free wake in hover) is judged and reported by.
+struct revolution_statistics {
+  /// Means over the window of every field of the summaries (observable harmonics and extremes,
+  /// loads, coefficients, collective); the figure of merit from the mean CT and CP; revolution and
+  /// time of the window's last revolution.
+  revolution_summary mean;
+  /// Sample standard deviations (n - 1) over the window, field by field, in the same units; zero
+  /// for a window of one revolution. revolution and time: as in `mean`.
+  revolution_summary stddev;
+  int revolutions = 0;  ///< revolutions in the window
+};
+
+namespace detail {
+/// Calls f on every numeric field of a summary (R: revolution_summary, const or not), in a fixed
+/// order.
+template <class R, class F>
+void for_each_summary_field(R& r, F&& f) {
+  for (auto& o : r.observables) {
+    f(o.h.beta0);
+    f(o.h.a1);
+    f(o.h.b1);
+    f(o.min);
+    f(o.max);
+  }
+  f(r.flap.beta0), f(r.flap.a1), f(r.flap.b1), f(r.lag.beta0), f(r.lag.a1), f(r.lag.b1);
+  f(r.flap_min), f(r.flap_max), f(r.thrust), f(r.torque);
+  for (int i = 0; i < 3; ++i) f(r.hub_force[i]), f(r.hub_moment[i]);
+  f(r.ct), f(r.cq), f(r.cp), f(r.ct_over_sigma), f(r.collective);
+}
+}  // namespace detail
+
+/// Statistics of consecutive revolutions of one blade model (at least one).
+inline revolution_statistics window_statistics(std::span<const revolution_summary> revs) {
+  require(!revs.empty(), "window_statistics", "needs at least one revolution");
+  const std::size_t no = revs.front().observables.size();
+  for (const auto& r : revs)
+    require(r.observables.size() == no, "window_statistics",
+            "revolutions of different blade models (", r.observables.size(), " and ", no,
+            " observables)");
+  const double n = static_cast<double>(revs.size());
+  revolution_statistics st;
+  st.revolutions = static_cast<int>(revs.size());
+  auto zeroed = [&] {
+    revolution_summary z = revs.back();
+    detail::for_each_summary_field(z, [](double& v) { v = 0; });
+    return z;
+  };
+  st.mean = zeroed();
+  st.stddev = zeroed();
+  std::vector<double*> mean_fields, sd_fields;
+  detail::for_each_summary_field(st.mean, [&](double& v) { mean_fields.push_back(&v); });
+  detail::for_each_summary_field(st.stddev, [&](double& v) { sd_fields.push_back(&v); });
+  for (const auto& r : revs) {
+    std::size_t i = 0;
+    detail::for_each_summary_field(r, [&](double v) { *mean_fields[i++] += v / n; });
+  }
+  if (revs.size() > 1)
+    for (const auto& r : revs) {
+      std::size_t i = 0;
+      detail::for_each_summary_field(r, [&](double v) {
+        *sd_fields[i] += sq(v - *mean_fields[i]) / (n - 1);
+        ++i;
+      });
+    }
+  for (double* v : sd_fields) *v = std::sqrt(*v);
+  auto& m = st.mean;
+  m.figure_of_merit = (m.ct > 0 && m.cp > 0) ? std::pow(m.ct, 1.5) / (std::sqrt(2.0) * m.cp) : 0;
+  return st;
+}
+
+/// Whether two windows have the same means within tolerance: for every observable's mean and
+/// first harmonics, |difference of the means| <= max(tolerance, z * standard error of the
+/// difference), the standard error sqrt((s_a^2 + s_b^2) / n) from the windows' scatter (n: the
+/// revolutions per window); and the same for CT and CQ over sigma with load_tolerance. Returns
+/// the largest ratio |difference| / bound (<= 1: stationary).
+inline double window_change_ratio(const revolution_statistics& a, const revolution_statistics& b,
+                                  double tolerance, double load_tolerance, double sigma,
+                                  double z) {
+  const double n = std::min(a.revolutions, b.revolutions);
+  double ratio = 0;
+  auto check = [&](double ma, double mb, double sa, double sb, double tol) {
+    const double bound = std::max(tol, z * std::sqrt((sa * sa + sb * sb) / n));
+    ratio = std::max(ratio, std::abs(ma - mb) / bound);
+  };
+  const std::size_t no = std::min(a.mean.observables.size(), b.mean.observables.size());
+  for (std::size_t i = 0; i < no; ++i) {
+    const auto &ha = a.mean.observables[i].h, &hb = b.mean.observables[i].h;
+    const auto &sa = a.stddev.observables[i].h, &sb = b.stddev.observables[i].h;
+    check(ha.beta0, hb.beta0, sa.beta0, sb.beta0, tolerance);
+    check(ha.a1, hb.a1, sa.a1, sb.a1, tolerance);
+    check(ha.b1, hb.b1, sa.b1, sb.b1, tolerance);
+  }
+  check(a.mean.ct / sigma, b.mean.ct / sigma, a.stddev.ct / sigma, b.stddev.ct / sigma,
+        load_tolerance);
+  check(a.mean.cq / sigma, b.mean.cq / sigma, a.stddev.cq / sigma, b.stddev.cq / sigma,
+        load_tolerance);
+  return ratio;
+}
+
 /// Tip-path-plane angle [rad]: alpha_tpp = alpha_s + a1 (design §5).
 inline double tip_path_plane_angle(double shaft_tilt, const harmonics& h) {
   return shaft_tilt + h.a1;

@@ -31,6 +31,16 @@ struct trim_options {
   double gain = 0.8;           ///< under-relaxation of each collective update
   double max_collective_step = deg_to_rad(2.0);  ///< bound on one update [rad]
   bool progress = false;                         ///< one line per revolution on stderr
+  /// Periodicity on the means of windows of this many revolutions (1, the default: revolution
+  /// against revolution). For a flow that never repeats exactly, such as a free wake in hover
+  /// (the tip vortices' mutual induction makes the wake below the disc aperiodic), consecutive
+  /// windows of N revolutions are compared, the collective is updated once per window from the
+  /// window's mean thrust, and each tolerance is widened to `statistical_z` standard errors of
+  /// the difference of the two means when the flow's own scatter is larger. The result then
+  /// reports the last window's means and scatter (trim_result::last, ::scatter).
+  int averaging_revolutions = 1;
+  /// With averaging_revolutions > 1: the standard errors a tolerance is widened to [-].
+  double statistical_z = 2.0;
 };
 
 /// Result of `run_to_periodic`.
@@ -39,6 +49,11 @@ struct trim_result {
   int revolutions = 0;                ///< revolutions run
   bool converged = false;             ///< periodic (and trimmed, if asked) within tolerance
   double collective = 0;              ///< collective at the end [rad] (controls' reference)
+  /// Windowed periodicity (trim_options::averaging_revolutions > 1): the sample standard
+  /// deviations over the last window's revolutions, field by field (`last` holds the means); all
+  /// zero otherwise.
+  analysis::revolution_summary scatter;
+  int averaged_revolutions = 1;  ///< revolutions `last` averages (the window; 1: one revolution)
 };
 
 namespace detail {
@@ -98,6 +113,79 @@ void quasi_static_start(Solver& solver, const trim_options& opt, int passes = 8)
   }
 }
 
+namespace detail {
+/// The progress line of one revolution (run_to_periodic, trim_options::progress).
+template <class Solver>
+void print_revolution(const Solver& solver, const trim_options& opt,
+                      const analysis::revolution_summary& sum, int rev,
+                      std::chrono::steady_clock::time_point t0, const char* changes) {
+  const int n = solver.settings().steps_per_revolution;
+  const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::fprintf(stderr,
+               "  rev %3d  step %6ld  CT/sigma %.5f  beta0 %.3f a1 %.3f b1 %.3f deg  %s  "
+               "%.3f ms/step  ETA <= %.2f s\n",
+               rev, static_cast<long>(solver.step_index()), sum.ct_over_sigma,
+               rad_to_deg(sum.flap.beta0), rad_to_deg(sum.flap.a1), rad_to_deg(sum.flap.b1),
+               changes, 1e3 * el / (rev * n), el / rev * (opt.max_revolutions - rev));
+}
+
+/// Windowed periodicity (trim_options::averaging_revolutions > 1): collects the revolution; at the
+/// end of a window compares its statistics with the previous window's, updates the collective
+/// from the window's mean thrust and fills res. Returns true when converged.
+template <class Solver>
+bool window_revolution(Solver& solver, const trim_options& opt,
+                       const analysis::revolution_summary& sum, double sigma, double mu, int rev,
+                       std::chrono::steady_clock::time_point t0,
+                       std::vector<analysis::revolution_summary>& window,
+                       std::optional<analysis::revolution_statistics>& prev_window,
+                       trim_result& res) {
+  const int w = opt.averaging_revolutions;
+  window.push_back(sum);
+  res.revolutions = rev;
+  if (static_cast<int>(window.size()) < w) {
+    if (opt.progress) print_revolution(solver, opt, sum, rev, t0, "(window)");
+    return false;
+  }
+  const auto st = analysis::window_statistics(window);
+  window.clear();
+  res.last = st.mean;
+  res.scatter = st.stddev;
+  res.averaged_revolutions = st.revolutions;
+  const double root_w = std::sqrt(static_cast<double>(w));
+  bool trimmed = true;
+  double step = 0;
+  if (opt.target_ct_over_sigma) {
+    const double err = *opt.target_ct_over_sigma - st.mean.ct_over_sigma;
+    trimmed = std::abs(err) <=
+              std::max(opt.ct_tolerance, opt.statistical_z * st.stddev.ct_over_sigma / root_w);
+    step = opt.gain * err / collective_slope(opt.lift_slope, sigma, mu, st.mean.ct);
+    step = std::clamp(step, -opt.max_collective_step, opt.max_collective_step);
+  }
+  const double ratio =
+      prev_window ? analysis::window_change_ratio(*prev_window, st, opt.harmonic_tolerance,
+                                                  opt.load_tolerance, sigma, opt.statistical_z)
+                  : 1e300;
+  if (opt.progress) {
+    char changes[160];
+    std::snprintf(changes, sizeof changes,
+                  "window of %d: scatter beta0 %.3f a1 %.3f b1 %.3f deg, change/bound %.2f%s", w,
+                  rad_to_deg(st.stddev.flap.beta0), rad_to_deg(st.stddev.flap.a1),
+                  rad_to_deg(st.stddev.flap.b1), prev_window ? ratio : 0.0,
+                  prev_window ? "" : " (first window)");
+    print_revolution(solver, opt, st.mean, rev, t0, changes);
+  }
+  prev_window = st;
+  if (rev >= opt.min_revolutions && ratio <= 1 && trimmed) {
+    res.converged = true;  // the window's collective stands: no update
+    return true;
+  }
+  auto c = solver.control();
+  c.collective += step;
+  solver.set_controls(c);
+  return false;
+}
+}  // namespace detail
+
 /// Observer that does nothing (the default of run_to_periodic's callbacks).
 struct no_observer {
   template <class... T>
@@ -122,6 +210,9 @@ trim_result run_to_periodic(Solver& solver, const trim_options& opt,
           opt.gain);
   require_positive(opt.harmonic_tolerance, "trim_options.harmonic_tolerance");
   require_positive(opt.load_tolerance, "trim_options.load_tolerance");
+  require(opt.averaging_revolutions >= 1, "trim_options.averaging_revolutions",
+          "must be >= 1, got ", opt.averaging_revolutions);
+  require_positive(opt.statistical_z, "trim_options.statistical_z");
   using blade_t = typename Solver::blade_type;
   const int n = solver.settings().steps_per_revolution, nb = solver.number_of_blades();
   const auto& planform = solver.blade().planform();
@@ -131,6 +222,8 @@ trim_result run_to_periodic(Solver& solver, const trim_options& opt,
   analysis::revolution_accumulator acc(n, nb, blade_t::observables);
   trim_result res;
   std::optional<analysis::revolution_summary> prev;
+  std::vector<analysis::revolution_summary> window;  // averaging_revolutions > 1
+  std::optional<analysis::revolution_statistics> prev_window;
   double last_update = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (int rev = 1; rev <= opt.max_revolutions; ++rev) {
@@ -147,6 +240,12 @@ trim_result run_to_periodic(Solver& solver, const trim_options& opt,
     }
     auto sum = acc.finish(solver.flight().density, omega, planform, collective, solver.time());
     on_revolution(std::as_const(sum));
+    if (opt.averaging_revolutions > 1) {
+      if (detail::window_revolution(solver, opt, sum, sigma, mu, rev, t0, window, prev_window,
+                                    res))
+        break;
+      continue;
+    }
     res.last = sum;
     res.revolutions = rev;
     bool trimmed = true;
@@ -164,18 +263,11 @@ trim_result run_to_periodic(Solver& solver, const trim_options& opt,
     const double load_change =
         prev ? std::max(std::abs(prev->ct - sum.ct), std::abs(prev->cq - sum.cq)) / sigma : 1e300;
     if (opt.progress) {
-      const double el =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       char changes[64] = "change -";  // nothing to compare with in the first revolution
       if (prev)
         std::snprintf(changes, sizeof changes, "change %.2e deg, loads %.1e", rad_to_deg(change),
                       load_change);
-      std::fprintf(stderr,
-                   "  rev %3d  step %6ld  CT/sigma %.5f  beta0 %.3f a1 %.3f b1 %.3f deg  %s  "
-                   "%.3f ms/step  ETA <= %.2f s\n",
-                   rev, solver.step_index(), sum.ct_over_sigma, rad_to_deg(sum.flap.beta0),
-                   rad_to_deg(sum.flap.a1), rad_to_deg(sum.flap.b1), changes, 1e3 * el / (rev * n),
-                   el / rev * (opt.max_revolutions - rev));
+      detail::print_revolution(solver, opt, sum, rev, t0, changes);
     }
     prev = sum;
     if (rev >= opt.min_revolutions && change <= opt.harmonic_tolerance &&
