@@ -104,9 +104,10 @@ double sample_sd(const std::vector<double>& v, std::size_t from, std::size_t n) 
 
 }  // namespace
 
-TEST_CASE("windows of 5 revolutions converge on a flow with scatter, on the window's own mean "
-          "and scatter",
-          "[trim][periodicity]") {
+TEST_CASE(
+    "windows of 5 revolutions converge on a flow with scatter, on the window's own mean "
+    "and scatter",
+    "[trim][periodicity]") {
   // beta0 scatters by 0.05 deg from revolution to revolution, the tolerance is 0.02 deg:
   // revolution against revolution, a run stops (if ever) on two draws that happen to agree
   trim_options to;
@@ -150,9 +151,10 @@ TEST_CASE("windowed periodicity: a drift larger than the scatter is not taken fo
   CHECK(run_to_periodic(s2, to).converged);
 }
 
-TEST_CASE("windowed trim: the collective is updated once per window and lands on the target "
-          "thrust within the scatter",
-          "[trim][periodicity]") {
+TEST_CASE(
+    "windowed trim: the collective is updated once per window and lands on the target "
+    "thrust within the scatter",
+    "[trim][periodicity]") {
   stand_in_solver s;
   s.sd_thrust = 20;  // [N] against about 350 N at the target
   trim_options to;

@@ -185,11 +185,11 @@ void print_tables(const std::vector<point>& results, const options& o) {
   for (const auto& r : results)
     if (r.trim.averaged_revolutions > 1) {
       const auto& sd = r.trim.scatter;
-      std::printf("%s:%d: means of the last %d revolutions; scatter (1 sd) beta0 %.3f a1 %.3f "
-                  "b1 %.3f deg, CT/sigma %.5f\n",
-                  r.c.sweep.c_str(), r.c.index, r.trim.averaged_revolutions,
-                  rad_to_deg(sd.flap.beta0), rad_to_deg(sd.flap.a1), rad_to_deg(sd.flap.b1),
-                  r.ct_over_sigma_scatter);
+      std::printf(
+          "%s:%d: means of the last %d revolutions; scatter (1 sd) beta0 %.3f a1 %.3f "
+          "b1 %.3f deg, CT/sigma %.5f\n",
+          r.c.sweep.c_str(), r.c.index, r.trim.averaged_revolutions, rad_to_deg(sd.flap.beta0),
+          rad_to_deg(sd.flap.a1), rad_to_deg(sd.flap.b1), r.ct_over_sigma_scatter);
     }
   const auto cmp = harris::compare_collective(results, o.data);
   if (cmp.rows.empty()) return;

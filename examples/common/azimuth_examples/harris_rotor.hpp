@@ -266,8 +266,8 @@ inline trim_options trim_for(const test_case& c, const geometry::planform& p, bo
 struct point_result {
   test_case c;
   trim_result trim;
-  double theta75_deg = 0;                          ///< collective flown at the end [deg]
-  double ct_over_sigma = 0;                        ///< with Harris's solidity
+  double theta75_deg = 0;            ///< collective flown at the end [deg]
+  double ct_over_sigma = 0;          ///< with Harris's solidity
   double ct_over_sigma_scatter = 0;  ///< its standard deviation over trim.averaged_revolutions
   std::vector<std::pair<double, double>> history;  ///< blade 1 (psi, beta) [deg], one more rev
   double seconds = 0;                              ///< wall time of the point [s]

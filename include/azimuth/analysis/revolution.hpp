@@ -267,8 +267,7 @@ inline revolution_statistics window_statistics(std::span<const revolution_summar
 /// revolutions per window); and the same for CT and CQ over sigma with load_tolerance. Returns
 /// the largest ratio |difference| / bound (<= 1: stationary).
 inline double window_change_ratio(const revolution_statistics& a, const revolution_statistics& b,
-                                  double tolerance, double load_tolerance, double sigma,
-                                  double z) {
+                                  double tolerance, double load_tolerance, double sigma, double z) {
   const double n = std::min(a.revolutions, b.revolutions);
   double ratio = 0;
   auto check = [&](double ma, double mb, double sa, double sb, double tol) {

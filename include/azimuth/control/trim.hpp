@@ -241,8 +241,7 @@ trim_result run_to_periodic(Solver& solver, const trim_options& opt,
     auto sum = acc.finish(solver.flight().density, omega, planform, collective, solver.time());
     on_revolution(std::as_const(sum));
     if (opt.averaging_revolutions > 1) {
-      if (detail::window_revolution(solver, opt, sum, sigma, mu, rev, t0, window, prev_window,
-                                    res))
+      if (detail::window_revolution(solver, opt, sum, sigma, mu, rev, t0, window, prev_window, res))
         break;
       continue;
     }
