@@ -12,6 +12,9 @@ option(AZIMUTH_BUILD_FUZZ "Build the fuzz targets of the readers (fuzz/, ctest l
 option(AZIMUTH_WERROR "Treat warnings as errors in azimuth's own targets" OFF)
 option(AZIMUTH_NATIVE "Compile examples and benchmarks with -march=native (scripts/test and \
 scripts/demo turn it on; the library target never carries -march)" OFF)
+# scripts/test builds the benchmarks native (the figures in docs/ come from them) but the drivers
+# not (their smoke tests do not need it): one Hodges-beam library then serves tests and drivers.
+option(AZIMUTH_NATIVE_EXAMPLES "With AZIMUTH_NATIVE: the example drivers -march=native too" ON)
 
 # --- dependencies (Debian 12 packages) ---------------------------------------------------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -53,6 +56,10 @@ add_library(azimuth_native INTERFACE)
 if(AZIMUTH_NATIVE)
   target_compile_options(azimuth_native INTERFACE -march=native)
 endif()
+add_library(azimuth_native_examples INTERFACE)  # what the drivers take
+if(AZIMUTH_NATIVE AND AZIMUTH_NATIVE_EXAMPLES)
+  target_link_libraries(azimuth_native_examples INTERFACE azimuth_native)
+endif()
 
 # --- what the tests, drivers and benchmarks share (validation cases such as the Harris rotor);
 # not part of the installed library.
@@ -76,7 +83,7 @@ if(AZIMUTH_BUILD_TESTS OR AZIMUTH_BUILD_EXAMPLES)
   # azimuth::beam for the tests (no -march); azimuth::beam_native for the drivers under
   # AZIMUTH_NATIVE: Eigen's fixed-size types must be laid out alike in the library and its users.
   set(azimuth_beam_variants azimuth_beam)
-  if(AZIMUTH_NATIVE AND AZIMUTH_BUILD_EXAMPLES)
+  if(AZIMUTH_NATIVE AND AZIMUTH_NATIVE_EXAMPLES AND AZIMUTH_BUILD_EXAMPLES)
     list(APPEND azimuth_beam_variants azimuth_beam_native)
   endif()
   foreach(lib IN LISTS azimuth_beam_variants)

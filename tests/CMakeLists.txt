@@ -1,9 +1,21 @@
 # One executable per test file (test_*.cpp): small translation units keep compile time down and
 # let ctest run them in parallel. The Catch2 main is compiled once.
 find_package(Catch2 2.13 REQUIRED)
+# A build with -fsanitize in CMAKE_CXX_FLAGS (scripts/test's clang ASan + UBSan build)
+set(azimuth_sanitized_build OFF)
+set(azimuth_test_args)
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  set(azimuth_sanitized_build ON)
+  set(azimuth_test_args "~[long]")  # Catch2 test spec: every case not tagged [long]
+endif()
 
 add_library(azimuth_catch_main OBJECT catch_main.cpp)
 target_link_libraries(azimuth_catch_main PUBLIC Catch2::Catch2)
+# Catch2's runner (its main, reporters, registries) is compiled once per build, at -O1 and, in a
+# sanitizer build, without instrumentation: it is not what the tests test, and its -O3 or
+# instrumented copy was 17 s (g++) and 31 s (clang ASan+UBSan) of compile time.
+target_compile_options(azimuth_catch_main PRIVATE -O1
+                       $<$<BOOL:${azimuth_sanitized_build}>:-fno-sanitize=all>)
 
 file(GLOB azimuth_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 # *_tu.cpp: extra translation units of a test (not tests of their own)
@@ -29,9 +41,9 @@ foreach(src IN LISTS azimuth_test_sources)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE azimuth::openmp azimuth_examples_common azimuth::beam
                                         azimuth_warnings azimuth_catch_main Catch2::Catch2)
-  # -O2 in Release: a third less compile time than -O3 (scripts/test builds every test twice);
-  # the drivers and benchmarks keep -O3.
-  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O2>)
+  # -O1 in Release: 40 % less compile time than -O3 and 20 % less than -O2 (scripts/test builds
+  # every test twice; docs/building.md); the drivers and benchmarks keep -O3.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   if(azimuth_needs_toml)
     target_link_libraries(${name} PRIVATE tomlplusplus::tomlplusplus)
   endif()
@@ -40,7 +52,9 @@ foreach(src IN LISTS azimuth_test_sources)
     AZIMUTH_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     AZIMUTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     AZIMUTH_CASES_DIR="${PROJECT_SOURCE_DIR}/examples/rotor/cases")
-  add_test(NAME ${name} COMMAND ${name})
+  # [long] test cases (Catch2 tag) take tens of seconds under the sanitizers and repeat code paths
+  # that a shorter case of the same file runs there: the sanitizer build leaves them out.
+  add_test(NAME ${name} COMMAND ${name} ${azimuth_test_args})
 endforeach()
 
 # test_vpm_isa links a baseline and an AVX2 translation unit of the same kernel headers
@@ -64,7 +78,7 @@ foreach(isa IN LISTS AZIMUTH_TEST_ISA_VARIANTS)
     add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/test_vpm_kernels.cpp)
     target_link_libraries(${name} PRIVATE azimuth::openmp azimuth_warnings azimuth_catch_main
                                           Catch2::Catch2)
-    target_compile_options(${name} PRIVATE ${azimuth_isa_${isa}})
+    target_compile_options(${name} PRIVATE ${azimuth_isa_${isa}} $<$<CONFIG:Release>:-O1>)
     target_compile_definitions(${name} PRIVATE AZIMUTH_TEST_ISA_VARIANT)
     add_test(NAME ${name} COMMAND ${name})
   endif()

@@ -8,6 +8,7 @@
 #include "azimuth/airfoil/airfoil.hpp"
 #include "azimuth/airfoil/table.hpp"
 #include "azimuth/airfoil/thin_airfoil.hpp"
+#include "azimuth/detail/sanitizer.hpp"
 #include "azimuth_examples/harris_rotor.hpp"
 
 using namespace azimuth;
@@ -82,7 +83,12 @@ TEST_CASE("Stiff articulated elastic blades reproduce the rigid hinged blades (H
   const auto cases = harris::read_conditions(data + "/harris_conditions.csv");
   harris::run_settings rs;
   rs.stations = 12;
-  for (int index : {1, 4, 6}) {
+#if AZIMUTH_ASAN
+  const int points[] = {4};  // under the sanitizers one point: the three took 38 s there
+#else
+  const int points[] = {1, 4, 6};
+#endif
+  for (int index : points) {
     const auto& c = *std::find_if(cases.begin(), cases.end(), [&](const auto& x) {
       return x.sweep == "collective" && x.index == index;
     });

@@ -588,9 +588,10 @@ TEST_CASE("time-marched flapping matches the harmonic balance of the linear prob
 }
 
 TEST_CASE("time-marched flapping matches the harmonic balance: full matrix, 200 stations",
-          "[harmonic-balance][library][full]") {
+          "[harmonic-balance][library][full][long]") {
   // 20 cases (mu = 0..0.4, e = 0 / 0.05, spring 0 / 0.2), each checked against the midpoint-rule
-  // and the exact (Gauss) radial integrals. Runs in every build: about 1 s of CPU in Release.
+  // and the exact (Gauss) radial integrals. About 1 s of CPU in Release; [long]: not run in the
+  // sanitizer build (53 s there), where the subset above runs the same code.
   for (double e : {0.0, 0.05})
     for (double spring : {0.0, 0.2})
       for (double mu : {0.0, 0.1, 0.2, 0.3, 0.4})

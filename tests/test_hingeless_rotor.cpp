@@ -153,7 +153,9 @@ TEST_CASE("A stiff hingeless rotor is the rigid rotor with locked hinges", "[hin
 }
 
 TEST_CASE("The periodic hover state of a hingeless rotor is the beam's steady equilibrium",
-          "[hingeless]") {
+          "[hingeless][long]") {
+  // [long]: not run in the sanitizer build (46 s there); the case above runs the hingeless
+  // elastic blade in the rotor under the sanitizers.
   // A realistic stiffness: twice the assumed Harris blade's (flap EI 60 N m^2), 2.9 % of R of
   // tip deflection; hover at 8 deg of collective, uniform inflow. rotor_solver marches the four
   // blades from rest to periodicity; in hover the periodic state is steady in the rotating
