@@ -43,7 +43,12 @@ foreach(src IN LISTS azimuth_test_sources)
                                         azimuth_warnings azimuth_catch_main Catch2::Catch2)
   # -O1 in Release: 40 % less compile time than -O3 and 20 % less than -O2 (scripts/test builds
   # every test twice; docs/building.md); the drivers and benchmarks keep -O3.
-  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
+  # At -O1, GCC 12's -Wmaybe-uninitialized reports a std::optional of an Eigen vector copied in
+  # a test as maybe uninitialized (the false positive of GCC bug 80635); the library's own
+  # translation units (src/beam) and the drivers keep the warning at -O3, clang's sanitizer build
+  # its -Wuninitialized.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   if(azimuth_needs_toml)
     target_link_libraries(${name} PRIVATE tomlplusplus::tomlplusplus)
   endif()
