@@ -99,7 +99,7 @@ struct tree_buffers {
   source_pack<S> pack;
   std::vector<S, xsimd::aligned_allocator<S, 64>> tx, ty, tz, ts2;
   std::vector<double> moments;  ///< M (upward pass, double)
-  std::vector<S> moments_m2l;   ///< M' in S, read by the M2L
+  std::vector<S> moments_m2l;   ///< M' in S on the reduced set, read by the M2L
   std::unique_ptr<far_tables> tables;
   std::vector<double> top_locals;
   // far_field_rho of the last kernel and tolerance (computing it takes ~0.5 ms)
@@ -225,7 +225,7 @@ struct tree_evaluation {
                  descent_scratch<S>& sc) const {
     if (list.empty()) return;
     const auto& sn = st.nodes();
-    const std::size_t W = m2l_simd<S>::W, nm3 = 3 * tab.n_moments;
+    const std::size_t W = m2l_simd<S>::W, nr3 = 3 * tab.n_rmoments;
     sc.m2l_count += list.size();
     // length scale: the closest centre distance of the list (|d'| >= 1 in the M2L)
     double dmin2 = std::numeric_limits<double>::infinity();
@@ -241,7 +241,7 @@ struct tree_evaluation {
       for (std::size_t l = 0; l < cnt; ++l) {
         const octree_node& b = sn[list[i + l]];
         for (std::size_t k = 0; k < 3; ++k) sc.dvec[l][k] = a.centre[k] - b.centre[k];
-        sc.mptr[l] = buf.moments_m2l.data() + std::size_t(list[i + l]) * nm3;
+        sc.mptr[l] = buf.moments_m2l.data() + std::size_t(list[i + l]) * nr3;
       }
       sc.m2l.add(sc.dvec.data(), buf.moments_m2l.data(), sc.mptr.data(), cnt);
     }
@@ -404,12 +404,13 @@ void induce_tree_impl(const source_view<S>& src, const target_view<S>& tgt, indu
   const auto& sn = st.nodes();
   const std::size_t nm3 = 3 * tab.n_moments;
   buf.moments.assign(sn.size() * nm3, 0.0);
-  buf.moments_m2l.resize(sn.size() * nm3);
+  const std::size_t nr3 = 3 * tab.n_rmoments;
+  buf.moments_m2l.resize(sn.size() * nr3);
   {
     const source_pack<S>& pk = buf.pack;
     auto finish = [&](std::uint32_t q) {
       scale_moments(tab, buf.moments.data() + std::size_t(q) * nm3,
-                    buf.moments_m2l.data() + std::size_t(q) * nm3);
+                    buf.moments_m2l.data() + std::size_t(q) * nr3);
     };
     auto from_children = [&](std::uint32_t q, double* mono) {
       const octree_node& c = sn[q];

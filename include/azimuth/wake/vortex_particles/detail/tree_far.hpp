@@ -26,15 +26,37 @@ namespace detail {
 ///   u_a(c_A + z)   = sum_{|n| <= q-1} U_{a,n} z^n,  U_{a,n} = 1/(4 pi) eps_abc (n_b + 1)
 ///   L_{c,n+e_b}, du_a/dx_m      = sum_{|n| <= q-2} (n_m + 1) U_{a,n+e_m} z^n.
 struct far_tables : expansion_tables {
-  /// Rows of the M2L contraction in blocks of G = 4 consecutive local indices n (graded order,
-  /// |n| >= 1; the last block padded with dummy rows n_locals): for block g, rows
-  /// n = row[G g .. G g + G - 1], moments k < kcount[g] (the range of its first, lowest-degree
-  /// row), and the derivative slot of n + k at dslot[doff[g] + G k + r] (n_locals: the zero
-  /// slot, also for the k beyond a row's own range |n| + |k| <= q).
+  /// The M2L runs on the harmonic (reduced) index sets. 1/r is harmonic away from 0, so its
+  /// derivatives satisfy D_{m+2e_x} + D_{m+2e_y} + D_{m+2e_z} = 0 for every m, and:
+  ///  - a moment M'_k with k_z >= 2 acts exactly like -M'_k on k - 2e_z + 2e_x and on
+  ///    k - 2e_z + 2e_y (same degree): folded down (scale_moments), only the 2|k| + 1 moments
+  ///    of each degree with k_z <= 1 remain (49 instead of 84 at p = 6);
+  ///  - the local coefficients T_n = n! L_n (derivatives of Psi at c_A) with n_z >= 2 follow
+  ///    from T_n = -T_{n-2e_z+2e_x} - T_{n-2e_z+2e_y} (m2l_simd::reduce), so the contraction
+  ///    forms only the rows n_z <= 1;
+  ///  - those rows need the derivatives D_m with m_z <= 2 only, a set closed under the
+  ///    recurrence (109 of 165 at p = 6).
+  /// The result equals the full contraction in exact arithmetic (1239 instead of 2730 terms at
+  /// p = 6, the gathers 1.7x fewer).
+  ///
+  /// Rows of the M2L contraction in blocks of G = 4 consecutive reduced local indices n (graded
+  /// order, |n| >= 1, n_z <= 1; the last block padded with dummy rows n_locals): for block g,
+  /// rows n = row[G g .. G g + G - 1], reduced moments j < kcount[g] (the range of its first,
+  /// lowest-degree row), and the derivative slot of n + k(j) at dslot[doff[g] + G j + r]
+  /// (n_locals: the zero slot, also for the k beyond a row's own range |n| + |k| <= q).
   static constexpr std::size_t G = 4;
   std::vector<std::uint16_t> row, kcount;
   std::vector<std::uint32_t> doff;
   std::vector<std::uint16_t> dslot;
+  std::size_t n_rmoments = 0;         ///< reduced moments: |k| <= p, k_z <= 1, (p + 1)^2
+  std::vector<std::uint16_t> rmoment;  ///< slot of each reduced moment (graded order)
+  /// Fold of the moments onto the reduced set, in order (k_z descending): for each entry
+  /// (k, a, b), M'_a -= M'_k and M'_b -= M'_k.
+  std::vector<std::array<std::uint16_t, 3>> fold;
+  /// Recovery of the local coefficients, in order (n_z ascending): T_n = -T_a - T_b.
+  std::vector<std::array<std::uint16_t, 3>> recover;
+  std::vector<std::uint16_t> rrow;  ///< the rows n_z <= 1, |n| >= 1 (unpadded)
+  std::vector<std::uint16_t> dset;  ///< derivative slots m_z <= 2, |m| >= 1 (graded order)
   /// Recurrence of the derivatives D_m = D^m (1/r)(d):
   ///   |m| r^2 D_m = -(2|m| - 1) sum_a m_a d_a D_{m-e_a} - (|m| - 1) sum_a m_a (m_a - 1) D_{m-2e_a}
   /// as c1[3 i + a] D[i1[3 i + a]] d_a + c2[3 i + a] D[i2[3 i + a]] (0 coefficients point at 0).
@@ -48,19 +70,42 @@ struct far_tables : expansion_tables {
 
   explicit far_tables(int p = 4, int q = -1) : expansion_tables(p, q) {
     q = local_degree;
-    for (std::size_t g0 = 1; g0 < n_locals; g0 += G) {
-      const int dn = degree[g0];
-      const std::size_t kc = coefficient_count(std::min(p, q - dn));
+    for (std::size_t k = 0; k < n_moments; ++k)
+      if (index[k][2] <= 1) rmoment.push_back(std::uint16_t(k));
+    n_rmoments = rmoment.size();
+    for (int kz = p; kz >= 2; --kz)
+      for (std::size_t k = 0; k < n_moments; ++k)
+        if (index[k][2] == kz) {
+          const auto& v = index[k];
+          fold.push_back({std::uint16_t(k), std::uint16_t(slot_of(v[0] + 2, v[1], v[2] - 2)),
+                          std::uint16_t(slot_of(v[0], v[1] + 2, v[2] - 2))});
+        }
+    for (int nz = 2; nz <= q; ++nz)
+      for (std::size_t n = 0; n < n_locals; ++n)
+        if (index[n][2] == nz) {
+          const auto& v = index[n];
+          recover.push_back({std::uint16_t(n), std::uint16_t(slot_of(v[0] + 2, v[1], v[2] - 2)),
+                             std::uint16_t(slot_of(v[0], v[1] + 2, v[2] - 2))});
+        }
+    for (std::size_t n = 1; n < n_locals; ++n) {
+      if (index[n][2] <= 1) rrow.push_back(std::uint16_t(n));
+      if (index[n][2] <= 2) dset.push_back(std::uint16_t(n));
+    }
+    // reduced moments of degree <= d: the first (d + 1)^2 of rmoment
+    auto rcount = [](int d) { return std::size_t(d + 1) * std::size_t(d + 1); };
+    for (std::size_t g0 = 0; g0 < rrow.size(); g0 += G) {
+      const int dn = degree[rrow[g0]];
+      const std::size_t kc = rcount(std::min(p, q - dn));
       doff.push_back(std::uint32_t(dslot.size()));
       kcount.push_back(std::uint16_t(kc));
       for (std::size_t r = 0; r < G; ++r)
-        row.push_back(std::uint16_t(g0 + r < n_locals ? g0 + r : n_locals));
-      for (std::size_t k = 0; k < kc; ++k)
+        row.push_back(std::uint16_t(g0 + r < rrow.size() ? rrow[g0 + r] : n_locals));
+      for (std::size_t j = 0; j < kc; ++j)
         for (std::size_t r = 0; r < G; ++r) {
           std::size_t m = n_locals;
-          const std::size_t n = g0 + r;
-          if (n < n_locals && degree[n] + degree[k] <= q && int(degree[k]) <= p) {
-            const auto& nn = index[n];
+          const std::size_t k = rmoment[j];
+          if (g0 + r < rrow.size() && degree[rrow[g0 + r]] + degree[k] <= q) {
+            const auto& nn = index[rrow[g0 + r]];
             const auto& kk = index[k];
             m = slot_of(nn[0] + kk[0], nn[1] + kk[1], nn[2] + kk[2]);
             ++m2l_terms;
@@ -161,25 +206,57 @@ inline void l2l(const far_tables& t, const std::array<double, 3>& shift, const d
   }
 }
 
-/// Moments for the M2L (after the upward pass): out_{c,k} = M'_{c,k} = (-1)^|k| M_{c,k} / k!, in
-/// scalar F, so that n! L_{c,n} = sum_k M'_{c,k} D_{n+k} with the true derivatives D of 1/r.
+/// Moments for the M2L (after the upward pass): M'_{c,k} = (-1)^|k| M_{c,k} / k!, so that
+/// n! L_{c,n} = sum_k M'_{c,k} D_{n+k} with the true derivatives D of 1/r, folded onto the
+/// reduced set (far_tables: k_z <= 1) and stored in scalar F as out[c * n_rmoments + j].
 template <class F>
 void scale_moments(const far_tables& t, const double* m, F* out) noexcept {
-  const std::size_t nm = t.n_moments;
-  for (std::size_t c = 0; c < 3; ++c)
-    for (std::size_t k = 0; k < nm; ++k) out[c * nm + k] = F(m[c * nm + k] * t.moment_scale[k]);
+  const std::size_t nm = t.n_moments, nr = t.n_rmoments;
+  double w[coefficient_count(10)];
+  for (std::size_t c = 0; c < 3; ++c) {
+    for (std::size_t k = 0; k < nm; ++k) w[k] = m[c * nm + k] * t.moment_scale[k];
+    for (const auto& f : t.fold) {
+      w[f[1]] -= w[f[0]];
+      w[f[2]] -= w[f[0]];
+    }
+    for (std::size_t j = 0; j < nr; ++j) out[c * nr + j] = F(w[t.rmoment[j]]);
+  }
+}
+
+/// Gathers src[idx[l]] into lane l. xsimd 8.1's batch::gather misses its own AVX2 / AVX-512
+/// float and double overloads (it names two template arguments where they take one) and falls
+/// back to 16 scalar inserts with blends, 8 % of the whole tree evaluation at p = 6; this calls
+/// the gather instructions directly where they exist.
+template <class F, class IB>
+AZIMUTH_VPM_INLINE xsimd::batch<F> gather_lanes(const F* src, const IB& idx) noexcept {
+  using batch = xsimd::batch<F>;
+#if defined(__AVX512F__)
+  if constexpr (std::is_same_v<F, float> && batch::size == 16)
+    return batch(_mm512_i32gather_ps(idx, src, 4));
+  if constexpr (std::is_same_v<F, double> && batch::size == 8)
+    return batch(_mm512_i64gather_pd(idx, src, 8));
+#endif
+#if defined(__AVX2__)
+  if constexpr (std::is_same_v<F, float> && batch::size == 8)
+    return batch(_mm256_i32gather_ps(src, idx, 4));
+  if constexpr (std::is_same_v<F, double> && batch::size == 4)
+    return batch(_mm256_i64gather_pd(src, idx, 8));
+#endif
+  return batch::gather(src, idx);
 }
 
 /// M2L of up to W source cells onto one target cell, in scalar F (float: 16 lanes with AVX-512,
-/// double: 8), one source cell per lane. Lengths are scaled by the target cell's length l
-/// (begin(l)): with d' = d / l and the scaled moments M''_k = M'_k l^-|k|,
+/// double: 8), one source cell per lane, on the reduced index sets of far_tables. Lengths are
+/// scaled by the target cell's length l (begin(l)): with d' = d / l and the scaled moments
+/// M''_k = M'_k l^-|k|,
 ///   n! L_n l^(|n| + 1) = sum_k M''_k D_{n+k}(d'),
 /// a sum of terms of order one whatever the cell size, so float neither overflows nor underflows
 /// for any reasonable tree. The accumulators acc (3 (n_locals + 1) batches, component-major,
-/// the last row a dummy for padded rows) hold the left side; reduce() adds the lanes, times
-/// l^-(|n| + 1) / n!, into a double local expansion. d[lane]: c_A - c_B (non-zero);
-/// moments[lane]: the cell's scaled moments M' (scale_moments, 3 n_moments values of F); unused
-/// lanes get d' = (1, 0, 0) and zero moments.
+/// the last row a dummy for padded rows; only the rows n_z <= 1 are used) hold the left side;
+/// reduce() adds the lanes, recovers the rows n_z >= 2 and adds them, times l^-(|n| + 1) / n!,
+/// into a double local expansion. d[lane]: c_A - c_B (non-zero); moments[lane]: the cell's
+/// reduced scaled moments (scale_moments, 3 n_rmoments values of F); unused lanes get
+/// d' = (1, 0, 0) and zero moments.
 template <class F>
 struct m2l_simd {
   using batch = xsimd::batch<F>;
@@ -189,22 +266,27 @@ struct m2l_simd {
   static constexpr std::size_t W = batch::size;
   const far_tables* t = nullptr;
   std::vector<batch, xsimd::aligned_allocator<batch>> acc, dv, mg;
-  std::vector<F> kscale;  // l^-|k| per moment slot
+  std::vector<F> kscale;   // l^-|k| per reduced moment
+  std::vector<double> tn;  // T_n l^(|n| + 1) of reduce, 3 n_locals
   double length = 1;
 
   explicit m2l_simd(const far_tables& tables)
       : t(&tables),
         acc(3 * (tables.n_locals + 1), batch(F(0))),
         dv(tables.n_locals + 1, batch(F(0))),
-        mg(3 * tables.n_moments),
-        kscale(tables.n_moments, F(1)) {}
+        mg(3 * tables.n_rmoments),
+        kscale(tables.n_rmoments, F(1)),
+        tn(3 * tables.n_locals, 0.0) {}
 
   /// Starts the M2L of one target cell with length scale l > 0 (clears the accumulators).
   void begin(double l) noexcept {
     length = l;
     std::fill(acc.begin(), acc.end(), batch(F(0)));
     const double il = 1.0 / l;
-    for (std::size_t k = 0; k < kscale.size(); ++k) kscale[k] = F(std::pow(il, int(t->degree[k])));
+    double pw[16];
+    pw[0] = 1.0;
+    for (std::size_t d = 1; d < 16; ++d) pw[d] = pw[d - 1] * il;
+    for (std::size_t j = 0; j < kscale.size(); ++j) kscale[j] = F(pw[t->degree[t->rmoment[j]]]);
   }
 
   /// Adds the cells of one batch (count <= W lanes used); moments[l] points into the array that
@@ -212,7 +294,7 @@ struct m2l_simd {
   void add(const std::array<double, 3>* d, const F* base, const F* const* moments,
            std::size_t count) noexcept {
     const far_tables& tb = *t;
-    const std::size_t nl = tb.n_locals, nm = tb.n_moments, nl1 = nl + 1;
+    const std::size_t nl = tb.n_locals, nr = tb.n_rmoments, nl1 = nl + 1;
     alignas(64) F stage[4][W];
     alignas(64) index_t off[W];
     const double il = 1.0 / length;
@@ -226,20 +308,20 @@ struct m2l_simd {
                 d2 = batch::load_aligned(stage[2]), used = batch::load_aligned(stage[3]);
     // gather the moments (lane l = cell l) and scale them by l^-|k|
     const ibatch ob = ibatch::load_aligned(off);
-    for (std::size_t k = 0; k < nm; ++k) {
-      const batch sk = used * batch(kscale[k]);
+    for (std::size_t j = 0; j < nr; ++j) {
+      const batch sk = used * batch(kscale[j]);
       for (std::size_t c = 0; c < 3; ++c)
-        mg[c * nm + k] = batch::gather(base + c * nm + k, ob) * sk;
+        mg[c * nr + j] = gather_lanes(base + c * nr + j, ob) * sk;
     }
-    // derivatives of 1/r at d' (recurrence of far_tables, per lane)
+    // derivatives of 1/r at d' (recurrence of far_tables, per lane; the slots m_z <= 2)
     const batch r2 = xsimd::fma(d0, d0, xsimd::fma(d1, d1, d2 * d2));
     const batch ir2 = batch(F(1)) / r2;
     dv[0] = xsimd::sqrt(ir2);
     dv[nl] = batch(F(0));
     const double *c1 = tb.c1.data(), *c2 = tb.c2.data();
     const std::uint16_t *i1 = tb.i1.data(), *i2 = tb.i2.data();
-    for (std::size_t i = 1; i < nl; ++i) {
-      const std::size_t j = 3 * i;
+    for (const std::uint16_t i : tb.dset) {
+      const std::size_t j = 3 * std::size_t(i);
       batch s = batch(F(c1[j])) * d0 * dv[i1[j]];
       s = xsimd::fma(batch(F(c1[j + 1])) * d1, dv[i1[j + 1]], s);
       s = xsimd::fma(batch(F(c1[j + 2])) * d2, dv[i1[j + 2]], s);
@@ -248,7 +330,7 @@ struct m2l_simd {
       s = xsimd::fma(batch(F(c2[j + 2])), dv[i2[j + 2]], s);
       dv[i] = -s * ir2;
     }
-    // contraction in blocks of G rows of one degree: n! L_{c,n} += sum_k M'_{c,k} D_{n+k}
+    // contraction in blocks of G reduced rows: n! L_{c,n} += sum_k M'_{c,k} D_{n+k}
     constexpr std::size_t G = far_tables::G;
     const std::size_t ng = tb.kcount.size();
     for (std::size_t g = 0; g < ng; ++g) {
@@ -261,7 +343,7 @@ struct m2l_simd {
         for (std::size_t c = 0; c < 3; ++c) a[r][c] = acc[c * nl1 + rw[r]];
       const std::size_t kc = tb.kcount[g];
       for (std::size_t k = 0; k < kc; ++k) {
-        const batch m0 = mg[k], m1 = mg[nm + k], m2 = mg[2 * nm + k];
+        const batch m0 = mg[k], m1 = mg[nr + k], m2 = mg[2 * nr + k];
 #pragma GCC unroll 4
         for (std::size_t r = 0; r < G; ++r) {
           const batch dd = dv[ds[G * k + r]];
@@ -277,19 +359,30 @@ struct m2l_simd {
     }
   }
 
-  /// Adds the lanes of the accumulators, times l^-(|n| + 1) / n!, into the local expansion l.
-  void reduce(double* l) const noexcept {
-    const std::size_t nl = t->n_locals;
-    const double il = 1.0 / length;
-    for (std::size_t n = 0; n < nl; ++n) {
-      const double f = std::pow(il, int(t->degree[n]) + 1) * t->inv_factorial[n];
+  /// Adds the lanes of the accumulators (the rows n_z <= 1), recovers the rows n_z >= 2 from
+  /// T_n = -T_{n-2e_z+2e_x} - T_{n-2e_z+2e_y}, and adds all, times l^-(|n| + 1) / n!, into the
+  /// local expansion l.
+  void reduce(double* l) noexcept {
+    const far_tables& tb = *t;
+    const std::size_t nl = tb.n_locals;
+    for (const std::uint16_t n : tb.rrow)
       for (std::size_t c = 0; c < 3; ++c) {
         alignas(64) F lanes[W];
         acc[c * (nl + 1) + n].store_aligned(lanes);
         double sum = 0;  // lanes added in double, in lane order
         for (std::size_t q = 0; q < W; ++q) sum += double(lanes[q]);
-        l[c * nl + n] += sum * f;
+        tn[c * nl + n] = sum;
       }
+    for (const auto& r : tb.recover)
+      for (std::size_t c = 0; c < 3; ++c)
+        tn[c * nl + r[0]] = -(tn[c * nl + r[1]] + tn[c * nl + r[2]]);
+    const double il = 1.0 / length;
+    double pw[16];
+    pw[0] = il;
+    for (std::size_t d = 1; d < 16; ++d) pw[d] = pw[d - 1] * il;
+    for (std::size_t n = 1; n < nl; ++n) {
+      const double f = pw[tb.degree[n]] * tb.inv_factorial[n];
+      for (std::size_t c = 0; c < 3; ++c) l[c * nl + n] += tn[c * nl + n] * f;
     }
   }
 };
