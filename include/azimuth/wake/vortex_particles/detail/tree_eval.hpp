@@ -140,7 +140,7 @@ struct descent_scratch {
   /// holds references to the levels above it).
   descent_scratch(const far_tables& t, std::size_t depth)
       : levels(depth + 1),
-        mono(t.n_locals),
+        mono(l2l_scratch_size(t)),
         useries(3 * t.n_velocity),
         gseries(9 * t.n_gradient),
         mono_batch(t.n_velocity),
@@ -236,8 +236,14 @@ struct tree_evaluation {
       dmin2 = std::min(dmin2, d2);
     }
     sc.m2l.begin(std::sqrt(dmin2));
+    const S* mbase = buf.moments_m2l.data();
+    for (std::size_t l = 0; l < std::min(W, list.size()); ++l)
+      sc.m2l.prefetch(mbase + std::size_t(list[l]) * nr3);
     for (std::size_t i = 0; i < list.size(); i += W) {
       const std::size_t cnt = std::min(W, list.size() - i);
+      // the next batch's moments arrive while this one runs
+      for (std::size_t l = i + W; l < std::min(i + 2 * W, list.size()); ++l)
+        sc.m2l.prefetch(mbase + std::size_t(list[l]) * nr3);
       for (std::size_t l = 0; l < cnt; ++l) {
         const octree_node& b = sn[list[i + l]];
         for (std::size_t k = 0; k < 3; ++k) sc.dvec[l][k] = a.centre[k] - b.centre[k];

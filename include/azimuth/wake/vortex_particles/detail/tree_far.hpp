@@ -191,18 +191,46 @@ inline void m2m(const far_tables& t, const std::array<double, 3>& shift, const d
   }
 }
 
+/// Scratch doubles that l2l needs: two intermediate expansions.
+inline std::size_t l2l_scratch_size(const far_tables& t) noexcept { return 6 * t.n_locals; }
+
 /// L2L: the local expansion lp of the parent, re-centred at the child (shift t = c_child -
-/// c_parent), added into lc: L'_m += C(n, m) t^(n - m) L_n. mono: n_locals scratch.
+/// c_parent), added into lc: L'_m += sum_{n >= m} C(n, m) t^(n - m) L_n (|n| <= q). The shift
+/// factorizes into three one-axis shifts, L'_m = sum_j C(m_a + j, j) t_a^j L_{m + j e_a}, done
+/// in turn along x, y, z (the truncation |n| <= q is the same: the composition is the full
+/// shift term by term), ~q^4 / 8 terms per axis instead of ~q^6 / 720 (1.5 k against 3 k at
+/// q = 8). scratch: l2l_scratch_size(t) doubles.
 inline void l2l(const far_tables& t, const std::array<double, 3>& shift, const double* lp,
-                double* lc, double* mono) noexcept {
-  const double s3[3] = {shift[0], shift[1], shift[2]};
-  t.monomials(s3, t.local_degree, mono);
+                double* lc, double* scratch) noexcept {
   const std::size_t nl = t.n_locals;
-  for (const auto& e : t.l2l) {
-    const double w = e.coef * mono[e.s];
-    lc[e.out] += w * lp[e.in];
-    lc[nl + e.out] += w * lp[nl + e.in];
-    lc[2 * nl + e.out] += w * lp[2 * nl + e.in];
+  const int q = t.local_degree;
+  double binom[13][13];  // binom[a][j] = C(a + j, j), a + j <= q <= 12
+  for (int i = 0; i <= q; ++i)
+    for (int j = 0; i + j <= q; ++j)
+      binom[i][j] = j == 0 ? 1.0 : binom[i][j - 1] * double(i + j) / double(j);
+  const double* in = lp;
+  for (std::size_t a = 0; a < 3; ++a) {
+    double pw[13];
+    pw[0] = 1.0;
+    for (int j = 1; j <= q; ++j) pw[j] = pw[j - 1] * shift[a];
+    const bool last = a == 2;
+    double* out = last ? lc : scratch + (a % 2) * 3 * nl;
+    for (std::size_t c = 0; c < 3; ++c) {
+      const double* li = in + c * nl;
+      double* lo = out + c * nl;
+      for (std::size_t m = 0; m < nl; ++m) {
+        const double* bm = binom[t.index[m][a]];
+        double sum = 0;
+        int n = int(m);
+        for (int j = 0; n >= 0; ++j, n = t.up[std::size_t(n)][a])
+          sum += bm[j] * pw[j] * li[std::size_t(n)];
+        if (last)
+          lo[m] += sum;
+        else
+          lo[m] = sum;
+      }
+    }
+    in = out;
   }
 }
 
@@ -268,6 +296,7 @@ struct m2l_simd {
   std::vector<batch, xsimd::aligned_allocator<batch>> acc, dv, mg;
   std::vector<F> kscale;   // l^-|k| per reduced moment
   std::vector<double> tn;  // T_n l^(|n| + 1) of reduce, 3 n_locals
+  std::vector<F> c1, c2;   // the recurrence coefficients of far_tables in F
   double length = 1;
 
   explicit m2l_simd(const far_tables& tables)
@@ -276,7 +305,19 @@ struct m2l_simd {
         dv(tables.n_locals + 1, batch(F(0))),
         mg(3 * tables.n_rmoments),
         kscale(tables.n_rmoments, F(1)),
-        tn(3 * tables.n_locals, 0.0) {}
+        tn(3 * tables.n_locals, 0.0),
+        c1(tables.c1.begin(), tables.c1.end()),
+        c2(tables.c2.begin(), tables.c2.end()) {}
+
+  /// Prefetches the reduced moments of a cell (3 n_rmoments values of F) towards L1: the M2L
+  /// of a batch reads 16 cells scattered over the moment array (34 MB at N = 2^20, p = 6), and
+  /// the gathers stalled on them (a quarter of the M2L's time).
+  void prefetch(const F* m) const noexcept {
+    const std::size_t bytes = 3 * t->n_rmoments * sizeof(F);
+    const char* p = reinterpret_cast<const char*>(m);
+    for (std::size_t o = 0; o < bytes; o += 64) __builtin_prefetch(p + o);
+    __builtin_prefetch(p + bytes - 1);
+  }
 
   /// Starts the M2L of one target cell with length scale l > 0 (clears the accumulators).
   void begin(double l) noexcept {
@@ -318,16 +359,16 @@ struct m2l_simd {
     const batch ir2 = batch(F(1)) / r2;
     dv[0] = xsimd::sqrt(ir2);
     dv[nl] = batch(F(0));
-    const double *c1 = tb.c1.data(), *c2 = tb.c2.data();
+    const F *f1 = c1.data(), *f2 = c2.data();
     const std::uint16_t *i1 = tb.i1.data(), *i2 = tb.i2.data();
     for (const std::uint16_t i : tb.dset) {
       const std::size_t j = 3 * std::size_t(i);
-      batch s = batch(F(c1[j])) * d0 * dv[i1[j]];
-      s = xsimd::fma(batch(F(c1[j + 1])) * d1, dv[i1[j + 1]], s);
-      s = xsimd::fma(batch(F(c1[j + 2])) * d2, dv[i1[j + 2]], s);
-      s = xsimd::fma(batch(F(c2[j])), dv[i2[j]], s);
-      s = xsimd::fma(batch(F(c2[j + 1])), dv[i2[j + 1]], s);
-      s = xsimd::fma(batch(F(c2[j + 2])), dv[i2[j + 2]], s);
+      batch s = batch(f1[j]) * d0 * dv[i1[j]];
+      s = xsimd::fma(batch(f1[j + 1]) * d1, dv[i1[j + 1]], s);
+      s = xsimd::fma(batch(f1[j + 2]) * d2, dv[i1[j + 2]], s);
+      s = xsimd::fma(batch(f2[j]), dv[i2[j]], s);
+      s = xsimd::fma(batch(f2[j + 1]), dv[i2[j + 1]], s);
+      s = xsimd::fma(batch(f2[j + 2]), dv[i2[j + 2]], s);
       dv[i] = -s * ir2;
     }
     // contraction in blocks of G reduced rows: n! L_{c,n} += sum_k M'_{c,k} D_{n+k}
