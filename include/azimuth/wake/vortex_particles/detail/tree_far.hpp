@@ -67,6 +67,16 @@ struct far_tables : expansion_tables {
   std::size_t n_velocity = 0;         ///< coefficient_count(q - 1): terms of the velocity series
   std::size_t n_gradient = 0;         ///< coefficient_count(q - 2): terms of the gradient series
   std::size_t m2l_terms = 0;          ///< terms of the contraction (without padding)
+  /// One-axis shifts of a local expansion (l2l): along axis a, out_m = sum over the terms
+  /// k in [start[m], start[m + 1]) of coef[k] t_a^power[k] in_{in[k]}, coef = C(m_a + j, j),
+  /// in = m + j e_a, power = j, j = 0 .. q - |m|.
+  struct shift_table {
+    std::vector<std::uint32_t> start;
+    std::vector<std::uint16_t> in;
+    std::vector<std::uint8_t> power;
+    std::vector<double> coef;
+  };
+  std::array<shift_table, 3> axis_shift;
 
   explicit far_tables(int p = 4, int q = -1) : expansion_tables(p, q) {
     q = local_degree;
@@ -142,6 +152,21 @@ struct far_tables : expansion_tables {
       moment_scale[k] = (degree[k] % 2 ? -1.0 : 1.0) * inv_factorial[k];
     n_velocity = coefficient_count(q - 1);
     n_gradient = coefficient_count(q - 2);
+    for (std::size_t a = 0; a < 3; ++a) {
+      shift_table& sh = axis_shift[a];
+      for (std::size_t m = 0; m < n_locals; ++m) {
+        sh.start.push_back(std::uint32_t(sh.in.size()));
+        double c = 1;
+        int n = int(m);
+        for (int j = 0; n >= 0; ++j, n = up[std::size_t(n)][a]) {
+          if (j > 0) c = c * double(index[m][a] + j) / double(j);
+          sh.in.push_back(std::uint16_t(n));
+          sh.power.push_back(std::uint8_t(j));
+          sh.coef.push_back(c);
+        }
+      }
+      sh.start.push_back(std::uint32_t(sh.in.size()));
+    }
   }
 
  private:
@@ -197,37 +222,38 @@ inline std::size_t l2l_scratch_size(const far_tables& t) noexcept { return 6 * t
 /// L2L: the local expansion lp of the parent, re-centred at the child (shift t = c_child -
 /// c_parent), added into lc: L'_m += sum_{n >= m} C(n, m) t^(n - m) L_n (|n| <= q). The shift
 /// factorizes into three one-axis shifts, L'_m = sum_j C(m_a + j, j) t_a^j L_{m + j e_a}, done
-/// in turn along x, y, z (the truncation |n| <= q is the same: the composition is the full
-/// shift term by term), ~q^4 / 8 terms per axis instead of ~q^6 / 720 (1.5 k against 3 k at
-/// q = 8). scratch: l2l_scratch_size(t) doubles.
+/// in turn along x, y, z (far_tables::axis_shift; the truncation |n| <= q is the same: the
+/// composition is the full shift term by term): 495 terms per axis at q = 8 against 3003 for
+/// the direct shift. scratch: l2l_scratch_size(t) doubles.
 inline void l2l(const far_tables& t, const std::array<double, 3>& shift, const double* lp,
                 double* lc, double* scratch) noexcept {
   const std::size_t nl = t.n_locals;
   const int q = t.local_degree;
-  double binom[13][13];  // binom[a][j] = C(a + j, j), a + j <= q <= 12
-  for (int i = 0; i <= q; ++i)
-    for (int j = 0; i + j <= q; ++j)
-      binom[i][j] = j == 0 ? 1.0 : binom[i][j - 1] * double(i + j) / double(j);
   const double* in = lp;
   for (std::size_t a = 0; a < 3; ++a) {
-    double pw[13];
+    double pw[16];
     pw[0] = 1.0;
     for (int j = 1; j <= q; ++j) pw[j] = pw[j - 1] * shift[a];
     const bool last = a == 2;
     double* out = last ? lc : scratch + (a % 2) * 3 * nl;
-    for (std::size_t c = 0; c < 3; ++c) {
-      const double* li = in + c * nl;
-      double* lo = out + c * nl;
-      for (std::size_t m = 0; m < nl; ++m) {
-        const double* bm = binom[t.index[m][a]];
-        double sum = 0;
-        int n = int(m);
-        for (int j = 0; n >= 0; ++j, n = t.up[std::size_t(n)][a])
-          sum += bm[j] * pw[j] * li[std::size_t(n)];
-        if (last)
-          lo[m] += sum;
-        else
-          lo[m] = sum;
+    const auto& sh = t.axis_shift[a];
+    for (std::size_t m = 0; m < nl; ++m) {
+      double s0 = 0, s1 = 0, s2 = 0;
+      for (std::uint32_t k = sh.start[m]; k < sh.start[m + 1]; ++k) {
+        const double w = sh.coef[k] * pw[sh.power[k]];
+        const std::size_t n = sh.in[k];
+        s0 += w * in[n];
+        s1 += w * in[nl + n];
+        s2 += w * in[2 * nl + n];
+      }
+      if (last) {
+        out[m] += s0;
+        out[nl + m] += s1;
+        out[2 * nl + m] += s2;
+      } else {
+        out[m] = s0;
+        out[nl + m] = s1;
+        out[2 * nl + m] = s2;
       }
     }
     in = out;
