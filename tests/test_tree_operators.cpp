@@ -141,8 +141,8 @@ TEST_CASE("L2L by one-axis shifts equals the full shift", "[tree][operators]") {
     INFO("order " << p);
     const far_tables t(p);
     const std::size_t nl = t.n_locals;
-    std::vector<double> lp(3 * nl), lc(3 * nl, 0.5), ref(3 * nl, 0.5),
-        scratch(l2l_scratch_size(t)), mono(nl);
+    std::vector<double> lp(3 * nl), lc(3 * nl, 0.5), ref(3 * nl, 0.5), scratch(l2l_scratch_size(t)),
+        mono(nl);
     for (auto& v : lp) v = u(g);
     const std::array<double, 3> s{0.3 * u(g), 0.3 * u(g), 0.3 * u(g)};
     l2l(t, s, lp.data(), lc.data(), scratch.data());

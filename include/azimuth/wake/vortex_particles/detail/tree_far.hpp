@@ -48,7 +48,7 @@ struct far_tables : expansion_tables {
   std::vector<std::uint16_t> row, kcount;
   std::vector<std::uint32_t> doff;
   std::vector<std::uint16_t> dslot;
-  std::size_t n_rmoments = 0;         ///< reduced moments: |k| <= p, k_z <= 1, (p + 1)^2
+  std::size_t n_rmoments = 0;          ///< reduced moments: |k| <= p, k_z <= 1, (p + 1)^2
   std::vector<std::uint16_t> rmoment;  ///< slot of each reduced moment (graded order)
   /// Fold of the moments onto the reduced set, in order (k_z descending): for each entry
   /// (k, a, b), M'_a -= M'_k and M'_b -= M'_k.
@@ -217,7 +217,9 @@ inline void m2m(const far_tables& t, const std::array<double, 3>& shift, const d
 }
 
 /// Scratch doubles that l2l needs: two intermediate expansions.
-inline std::size_t l2l_scratch_size(const far_tables& t) noexcept { return 6 * t.n_locals; }
+inline std::size_t l2l_scratch_size(const far_tables& t) noexcept {
+  return 6 * t.n_locals;
+}
 
 /// L2L: the local expansion lp of the parent, re-centred at the child (shift t = c_child -
 /// c_parent), added into lc: L'_m += sum_{n >= m} C(n, m) t^(n - m) L_n (|n| <= q). The shift
@@ -377,8 +379,7 @@ struct m2l_simd {
     const ibatch ob = ibatch::load_aligned(off);
     for (std::size_t j = 0; j < nr; ++j) {
       const batch sk = used * batch(kscale[j]);
-      for (std::size_t c = 0; c < 3; ++c)
-        mg[c * nr + j] = gather_lanes(base + c * nr + j, ob) * sk;
+      for (std::size_t c = 0; c < 3; ++c) mg[c * nr + j] = gather_lanes(base + c * nr + j, ob) * sk;
     }
     // derivatives of 1/r at d' (recurrence of far_tables, per lane; the slots m_z <= 2)
     const batch r2 = xsimd::fma(d0, d0, xsimd::fma(d1, d1, d2 * d2));
