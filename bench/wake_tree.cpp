@@ -14,6 +14,8 @@
 //   tree/velocity_gradient/<float|double>/threads:<1|2>/<N>     N = 2^12 .. 2^20
 //   direct/velocity_gradient/<float|double>/threads:<1|2>/<N>   N = 2^12 .. 2^16
 //   sweep/velocity_gradient/float/threads:2/65536/order:<p>/theta:<theta>   error vs theta
+//   tune/velocity_gradient/float/threads:2/<N>/order:<p>/theta:<theta>/leaf:<L>  time and error
+//                                         of settings near the default, N = 2^18, 2^20
 //   cores/velocity_gradient/float/threads:2/131072/sigma_over_h:<c>         core-size dependence
 //   crossover/velocity_gradient/<float|double>/threads:2             N where the tree wins
 //   crossover_targets/velocity/float/threads:2/131072               targets where the tree wins
@@ -267,11 +269,13 @@ void bm_tree(benchmark::State& state, int threads) {
   bm_tree_field(state, f, threads, tree_params{}, true);
 }
 
-void bm_sweep(benchmark::State& state, std::size_t n, int order, double theta) {
+void bm_sweep(benchmark::State& state, std::size_t n, int order, double theta,
+              std::size_t leaf = tree_params{}.leaf_size) {
   field<float> f(n, default_core_over_spacing, 42);
   tree_params p;
   p.order = order;
   p.theta = theta;
+  p.leaf_size = leaf;
   bm_tree_field(state, f, 2, p, true);
 }
 
@@ -459,6 +463,23 @@ int main(int argc, char** argv) {
           "/theta:" + fixed(theta, 2);
       benchmark::RegisterBenchmark(name.c_str(), [order, theta](benchmark::State& s) {
         bm_sweep(s, 65536, order, theta);
+      })->Unit(benchmark::kMillisecond);
+    }
+  // settings around the default (docs/treecode.md section 5: the choice of the default)
+  struct setting {
+    int order;
+    double theta;
+    std::size_t leaf;
+  };
+  for (const std::size_t n : {std::size_t(1) << 18, std::size_t(1) << 20})
+    for (const setting& t : {setting{6, 0.5, 48}, setting{6, 0.5, 32}, setting{6, 0.5, 64},
+                             setting{6, 0.55, 48}, setting{6, 0.55, 32}, setting{5, 0.45, 48},
+                             setting{4, 0.4, 48}, setting{7, 0.6, 48}, setting{8, 0.65, 48}}) {
+      const std::string name = "tune/velocity_gradient/float/threads:2/" + std::to_string(n) +
+                               "/order:" + std::to_string(t.order) + "/theta:" + fixed(t.theta, 2) +
+                               "/leaf:" + std::to_string(t.leaf);
+      benchmark::RegisterBenchmark(name.c_str(), [n, t](benchmark::State& s) {
+        bm_sweep(s, n, t.order, t.theta, t.leaf);
       })->Unit(benchmark::kMillisecond);
     }
   for (double c : {0.5, 1.0, 1.3, 2.0}) {
