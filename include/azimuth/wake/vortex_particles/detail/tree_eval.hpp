@@ -172,15 +172,18 @@ struct tree_evaluation {
   /// R_a + R_b < theta d (strict: theta = 0 accepts nothing), and a separation of the closest
   /// possible points of at least rho_c times the largest core s of the pair.
   bool accept(const octree_node& a, const octree_node& b) const noexcept {
-    double d2 = 0, g2 = 0;
+    double d2 = 0;
     for (std::size_t k = 0; k < 3; ++k) {
       const double t = a.centre[k] - b.centre[k];
       d2 += t * t;
-      const double gap = std::max({0.0, a.lo[k] - b.hi[k], b.lo[k] - a.hi[k]});
-      g2 += gap * gap;
     }
     const double rr = a.radius + b.radius;
     if (!(rr * rr < set.theta * set.theta * d2)) return false;
+    double g2 = 0;  // the box gap only for the pairs that pass the opening angle
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double gap = std::max({0.0, a.lo[k] - b.hi[k], b.lo[k] - a.hi[k]});
+      g2 += gap * gap;
+    }
     // separation max(gap, d - R_a - R_b) >= rho_c s, without square roots
     const double s2 =
         Sym ? a.sigma_max * a.sigma_max + b.sigma_max * b.sigma_max : b.sigma_max * b.sigma_max;
