@@ -99,7 +99,7 @@ struct tree_buffers {
   source_pack<S> pack;
   std::vector<S, xsimd::aligned_allocator<S, 64>> tx, ty, tz, ts2;
   std::vector<double> moments;  ///< M (upward pass, double)
-  std::vector<S> moments_m2l;   ///< M' in S, read by the M2L
+  std::vector<S> moments_m2l;   ///< M' in S on the reduced set, read by the M2L
   std::unique_ptr<far_tables> tables;
   std::vector<double> top_locals;
   // far_field_rho of the last kernel and tolerance (computing it takes ~0.5 ms)
@@ -140,7 +140,7 @@ struct descent_scratch {
   /// holds references to the levels above it).
   descent_scratch(const far_tables& t, std::size_t depth)
       : levels(depth + 1),
-        mono(t.n_locals),
+        mono(l2l_scratch_size(t)),
         useries(3 * t.n_velocity),
         gseries(9 * t.n_gradient),
         mono_batch(t.n_velocity),
@@ -172,15 +172,18 @@ struct tree_evaluation {
   /// R_a + R_b < theta d (strict: theta = 0 accepts nothing), and a separation of the closest
   /// possible points of at least rho_c times the largest core s of the pair.
   bool accept(const octree_node& a, const octree_node& b) const noexcept {
-    double d2 = 0, g2 = 0;
+    double d2 = 0;
     for (std::size_t k = 0; k < 3; ++k) {
       const double t = a.centre[k] - b.centre[k];
       d2 += t * t;
-      const double gap = std::max({0.0, a.lo[k] - b.hi[k], b.lo[k] - a.hi[k]});
-      g2 += gap * gap;
     }
     const double rr = a.radius + b.radius;
     if (!(rr * rr < set.theta * set.theta * d2)) return false;
+    double g2 = 0;  // the box gap only for the pairs that pass the opening angle
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double gap = std::max({0.0, a.lo[k] - b.hi[k], b.lo[k] - a.hi[k]});
+      g2 += gap * gap;
+    }
     // separation max(gap, d - R_a - R_b) >= rho_c s, without square roots
     const double s2 =
         Sym ? a.sigma_max * a.sigma_max + b.sigma_max * b.sigma_max : b.sigma_max * b.sigma_max;
@@ -225,7 +228,7 @@ struct tree_evaluation {
                  descent_scratch<S>& sc) const {
     if (list.empty()) return;
     const auto& sn = st.nodes();
-    const std::size_t W = m2l_simd<S>::W, nm3 = 3 * tab.n_moments;
+    const std::size_t W = m2l_simd<S>::W, nr3 = 3 * tab.n_rmoments;
     sc.m2l_count += list.size();
     // length scale: the closest centre distance of the list (|d'| >= 1 in the M2L)
     double dmin2 = std::numeric_limits<double>::infinity();
@@ -236,12 +239,18 @@ struct tree_evaluation {
       dmin2 = std::min(dmin2, d2);
     }
     sc.m2l.begin(std::sqrt(dmin2));
+    const S* mbase = buf.moments_m2l.data();
+    for (std::size_t l = 0; l < std::min(W, list.size()); ++l)
+      sc.m2l.prefetch(mbase + std::size_t(list[l]) * nr3);
     for (std::size_t i = 0; i < list.size(); i += W) {
       const std::size_t cnt = std::min(W, list.size() - i);
+      // the next batch's moments arrive while this one runs
+      for (std::size_t l = i + W; l < std::min(i + 2 * W, list.size()); ++l)
+        sc.m2l.prefetch(mbase + std::size_t(list[l]) * nr3);
       for (std::size_t l = 0; l < cnt; ++l) {
         const octree_node& b = sn[list[i + l]];
         for (std::size_t k = 0; k < 3; ++k) sc.dvec[l][k] = a.centre[k] - b.centre[k];
-        sc.mptr[l] = buf.moments_m2l.data() + std::size_t(list[i + l]) * nm3;
+        sc.mptr[l] = buf.moments_m2l.data() + std::size_t(list[i + l]) * nr3;
       }
       sc.m2l.add(sc.dvec.data(), buf.moments_m2l.data(), sc.mptr.data(), cnt);
     }
@@ -404,12 +413,13 @@ void induce_tree_impl(const source_view<S>& src, const target_view<S>& tgt, indu
   const auto& sn = st.nodes();
   const std::size_t nm3 = 3 * tab.n_moments;
   buf.moments.assign(sn.size() * nm3, 0.0);
-  buf.moments_m2l.resize(sn.size() * nm3);
+  const std::size_t nr3 = 3 * tab.n_rmoments;
+  buf.moments_m2l.resize(sn.size() * nr3);
   {
     const source_pack<S>& pk = buf.pack;
     auto finish = [&](std::uint32_t q) {
       scale_moments(tab, buf.moments.data() + std::size_t(q) * nm3,
-                    buf.moments_m2l.data() + std::size_t(q) * nm3);
+                    buf.moments_m2l.data() + std::size_t(q) * nr3);
     };
     auto from_children = [&](std::uint32_t q, double* mono) {
       const octree_node& c = sn[q];
