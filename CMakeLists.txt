@@ -15,6 +15,8 @@ scripts/demo turn it on; the library target never carries -march)" OFF)
 # scripts/test builds the benchmarks native (the figures in docs/ come from them) but the drivers
 # not (their smoke tests do not need it): one Hodges-beam library then serves tests and drivers.
 option(AZIMUTH_NATIVE_EXAMPLES "With AZIMUTH_NATIVE: the example drivers -march=native too" ON)
+option(AZIMUTH_SMOKE_EXAMPLES "Build the example drivers at -O1, for their smoke tests only \
+(scripts/test; scripts/demo builds them at -O3)" OFF)
 
 # --- dependencies (Debian 12 packages) ---------------------------------------------------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -19,6 +19,9 @@ foreach(name IN LISTS azimuth_drivers)
   # the Hodges beam compiled once, for this ISA (top-level CMakeLists.txt)
   target_link_libraries(${name} PRIVATE azimuth::openmp azimuth_examples_common azimuth::beam_native
                                         azimuth_warnings azimuth_native_examples CLI11::CLI11)
+  if(AZIMUTH_SMOKE_EXAMPLES)
+    target_compile_options(${name} PRIVATE -O1)
+  endif()
   target_compile_definitions(${name} PRIVATE
     AZIMUTH_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     AZIMUTH_INSTALL_DATA_RELATIVE="${azimuth_data_relative}")

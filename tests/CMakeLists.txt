@@ -20,6 +20,45 @@ target_compile_options(azimuth_catch_main PRIVATE -O1
 file(GLOB azimuth_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 # *_tu.cpp: extra translation units of a test (not tests of their own)
 list(FILTER azimuth_test_sources EXCLUDE REGEX "_tu\\.cpp$")
+# What every test gets: the libraries, warnings, -O1 in Release, the data directories.
+function(azimuth_test_setup target)
+  target_link_libraries(${target} PRIVATE azimuth::openmp azimuth_examples_common azimuth::beam
+                                          azimuth_warnings azimuth_catch_main Catch2::Catch2)
+  # -O1 in Release: 40 % less compile time than -O3 and 20 % less than -O2 (scripts/test builds
+  # every test twice; docs/building.md); the drivers and benchmarks keep -O3.
+  # At -O1, GCC 12's -Wmaybe-uninitialized reports a std::optional of an Eigen vector copied in
+  # a test as maybe uninitialized (the false positive of GCC bug 80635); the library's own
+  # translation units (src/beam) and the drivers keep the warning at -O3, clang's sanitizer build
+  # its -Wuninitialized.
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  target_compile_definitions(${target} PRIVATE
+    AZIMUTH_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    AZIMUTH_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    AZIMUTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    AZIMUTH_CASES_DIR="${PROJECT_SOURCE_DIR}/examples/rotor/cases")
+endfunction()
+
+# One precompiled header for the tests of the same flags (not those with toml++, whose usage
+# requirements add definitions, nor the instruction-set variants): Catch2, Eigen, the rotor
+# solver and the odeint integrators, parsed once per build instead of once per test (2-3 s of a
+# test's 5-9 s at -O1). A test still includes what it uses; the Release build has the PCH too,
+# so include hygiene is the compiler's -include order only.
+set(AZIMUTH_TEST_PCH ON CACHE BOOL "Precompiled header for the tests")
+if(AZIMUTH_TEST_PCH)
+  add_library(azimuth_test_pch OBJECT pch_host.cpp)
+  azimuth_test_setup(azimuth_test_pch)
+  target_precompile_headers(azimuth_test_pch PRIVATE <catch2/catch.hpp> <Eigen/Dense> <algorithm>
+                            <cmath> <random> <string> <vector> <azimuth/solver/rotor_solver.hpp>
+                            <azimuth/integrate/odeint.hpp>)
+endif()
+# Tests left out of the sanitizer build: physics validations of the rigid hinged blade with
+# frozen inflow (17 Harris points, the per-blade step regression, the closed form and the
+# harmonic balance), whose code runs under the sanitizers in test_rotor_solver, test_rigid_hinged,
+# test_inflow, test_full_trim and test_rotor_cases. Together 85 s of compile time and 37 s of run
+# time there.
+set(azimuth_sanitizer_skip test_harris_validation test_harris_regression
+                           test_flapping_closed_form test_flapping_harmonic_balance)
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag("-mavx2 -mfma" azimuth_has_avx2)
 check_cxx_compiler_flag("-mavx512f -mavx512cd -mavx512dq -mavx512bw -mavx512vl" azimuth_has_avx512)
@@ -38,25 +77,16 @@ foreach(src IN LISTS azimuth_test_sources)
     message(STATUS "azimuth: toml++ not found, ${name} is not built")
     continue()
   endif()
+  if(azimuth_sanitized_build AND name IN_LIST azimuth_sanitizer_skip)
+    continue()
+  endif()
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE azimuth::openmp azimuth_examples_common azimuth::beam
-                                        azimuth_warnings azimuth_catch_main Catch2::Catch2)
-  # -O1 in Release: 40 % less compile time than -O3 and 20 % less than -O2 (scripts/test builds
-  # every test twice; docs/building.md); the drivers and benchmarks keep -O3.
-  # At -O1, GCC 12's -Wmaybe-uninitialized reports a std::optional of an Eigen vector copied in
-  # a test as maybe uninitialized (the false positive of GCC bug 80635); the library's own
-  # translation units (src/beam) and the drivers keep the warning at -O3, clang's sanitizer build
-  # its -Wuninitialized.
-  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>
-                         $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  azimuth_test_setup(${name})
   if(azimuth_needs_toml)
     target_link_libraries(${name} PRIVATE tomlplusplus::tomlplusplus)
+  elseif(AZIMUTH_TEST_PCH AND NOT name STREQUAL "test_vpm_isa")
+    target_precompile_headers(${name} REUSE_FROM azimuth_test_pch)
   endif()
-  target_compile_definitions(${name} PRIVATE
-    AZIMUTH_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-    AZIMUTH_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-    AZIMUTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    AZIMUTH_CASES_DIR="${PROJECT_SOURCE_DIR}/examples/rotor/cases")
   # [long] test cases (Catch2 tag) take tens of seconds under the sanitizers and repeat code paths
   # that a shorter case of the same file runs there: the sanitizer build leaves them out.
   add_test(NAME ${name} COMMAND ${name} ${azimuth_test_args})
