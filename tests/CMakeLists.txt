@@ -40,17 +40,21 @@ function(azimuth_test_setup target)
 endfunction()
 
 # One precompiled header for the tests of the same flags (not those with toml++, whose usage
-# requirements add definitions, nor the instruction-set variants): Catch2, Eigen, the rotor
-# solver and the odeint integrators, parsed once per build instead of once per test (2-3 s of a
-# test's 5-9 s at -O1). A test still includes what it uses; the Release build has the PCH too,
-# so include hygiene is the compiler's -include order only.
+# requirements add definitions, nor the instruction-set variants): the third-party headers the
+# tests and the library use (Catch2, Eigen, Boost.Odeint's steppers, the standard library),
+# parsed once per build instead of once per test. No azimuth header is in it: a test sees of the
+# library exactly what it includes (a precompiled rotor solver had made `detail` ambiguous in a
+# test that uses namespace azimuth::blade).
 set(AZIMUTH_TEST_PCH ON CACHE BOOL "Precompiled header for the tests")
 if(AZIMUTH_TEST_PCH)
   add_library(azimuth_test_pch OBJECT pch_host.cpp)
   azimuth_test_setup(azimuth_test_pch)
-  target_precompile_headers(azimuth_test_pch PRIVATE <catch2/catch.hpp> <Eigen/Dense> <algorithm>
-                            <cmath> <random> <string> <vector> <azimuth/solver/rotor_solver.hpp>
-                            <azimuth/integrate/odeint.hpp>)
+  target_precompile_headers(azimuth_test_pch PRIVATE
+    <catch2/catch.hpp> <Eigen/Dense> <boost/numeric/odeint/integrate/integrate_adaptive.hpp>
+    <boost/numeric/odeint/stepper/euler.hpp> <boost/numeric/odeint/stepper/generation.hpp>
+    <boost/numeric/odeint/stepper/runge_kutta4.hpp>
+    <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp> <algorithm> <array> <cmath>
+    <functional> <map> <optional> <random> <span> <sstream> <string> <vector>)
 endif()
 # Tests left out of the sanitizer build: physics validations of the rigid hinged blade with
 # frozen inflow (17 Harris points, the per-blade step regression, the closed form and the
