@@ -117,8 +117,17 @@ bool all_finite(const output<A>& o) {
 
 }  // namespace
 
+// Every kernel in the Release build; under the sanitizers (where the memory accesses do not
+// depend on the kernel's formula) the singular one and the library's default, which halves
+// that build's compile time of this file.
+#if AZIMUTH_ASAN
+#define AZIMUTH_TREE_TEST_KERNELS singular, winckelmans_leonard
+#else
+#define AZIMUTH_TREE_TEST_KERNELS singular, rosenhead_moore, winckelmans_leonard, gaussian
+#endif
+
 TEMPLATE_TEST_CASE("tree matches the direct sum for every kernel, core choice and path", "[tree]",
-                   singular, rosenhead_moore, winckelmans_leonard, gaussian) {
+                   AZIMUTH_TREE_TEST_KERNELS) {
   // cores of 0.4 h: with symmetric cores Winckelmans-Leonard's rho_c s is 8.1 sqrt(2) sigma, and
   // the far field must still have cells that far apart in a field of a few thousand particles
   const field f = random_field(sized(3000), 0.4, 8);
