@@ -56,13 +56,16 @@ if(AZIMUTH_TEST_PCH)
     <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp> <algorithm> <array> <cmath>
     <functional> <map> <optional> <random> <span> <sstream> <string> <vector>)
 endif()
-# Tests left out of the sanitizer build: physics validations of the rigid hinged blade with
-# frozen inflow (17 Harris points, the per-blade step regression, the closed form and the
-# harmonic balance), whose code runs under the sanitizers in test_rotor_solver, test_rigid_hinged,
-# test_inflow, test_full_trim and test_rotor_cases. Together 85 s of compile time and 37 s of run
-# time there.
+# Tests left out of the sanitizer build: physics validations whose code runs under the
+# sanitizers in other tests. The rigid hinged blade with frozen inflow (17 Harris points, the
+# per-blade step regression, the closed form, the harmonic balance): test_rotor_solver,
+# test_rigid_hinged, test_inflow, test_rotor_cases. The full trim: test_rotor_cases (the UH-60A
+# case trims thrust and hub moments). The hingeless rotor: test_elastic_blade (the elastic blade
+# in the rotor) and the beam tests with a clamped root. Together about 150 s of compile time and
+# 55 s of run time there.
 set(azimuth_sanitizer_skip test_harris_validation test_harris_regression
-                           test_flapping_closed_form test_flapping_harmonic_balance)
+                           test_flapping_closed_form test_flapping_harmonic_balance test_full_trim
+                           test_hingeless_rotor)
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag("-mavx2 -mfma" azimuth_has_avx2)
 check_cxx_compiler_flag("-mavx512f -mavx512cd -mavx512dq -mavx512bw -mavx512vl" azimuth_has_avx512)

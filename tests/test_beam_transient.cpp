@@ -36,7 +36,9 @@ double period(const std::vector<io::beam_sample>& h, double mean) {
 
 }  // namespace
 
-TEST_CASE("E: undamped free vibration conserves energy (drift reported)", "[beam]") {
+// [long]: the two longest cases (6 and 9 s under the sanitizers) are left out of the sanitizer
+// build, where the suddenly loaded beam and the rotating blade run the same integrator.
+TEST_CASE("E: undamped free vibration conserves energy (drift reported)", "[beam][long]") {
   const auto c = io::read_beam_case(cases + "e_free_vibration.toml");
   REQUIRE(c.released);
   REQUIRE(c.transient.rho_inf == 1.0);
@@ -149,7 +151,7 @@ TEST_CASE("Rotating blade: energy balance with the work of the rotating support"
   REQUIRE(drift2 < drift / 3.5);
 }
 
-TEST_CASE("Free rigid rotation past a full turn: parameters rescaled in time", "[beam]") {
+TEST_CASE("Free rigid rotation past a full turn: parameters rescaled in time", "[beam][long]") {
   hodges_beam_params p;
   p.segments.resize(1);  // built in place: GCC 12 at -O1 warns falsely on copying the optional up
   p.segments[0].end = vec3(1, 0, 0);
