@@ -13,15 +13,13 @@ add_test(NAME packaging_license
 set_tests_properties(packaging_license PROPERTIES FIXTURES_REQUIRED azimuth_installed
                      PASS_REGULAR_EXPRESSION "MIT License")
 
-# The consumers are built without a build type (unoptimized): what is tested is the package, and
-# three optimized builds of a rotor solver were 35 s at the end of scripts/test's Release tests.
 add_test(NAME packaging_find_package
          COMMAND ${CMAKE_CTEST_COMMAND}
                  --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/consumer
                                   ${CMAKE_CURRENT_BINARY_DIR}/consumer_find_package
                  --build-generator ${CMAKE_GENERATOR}
                  --build-options -DCMAKE_PREFIX_PATH=${prefix} -DCONSUMER_MODE=find_package
-                                
+                                 -DCMAKE_BUILD_TYPE=Release
                  --test-command consumer)
 set_tests_properties(packaging_find_package PROPERTIES FIXTURES_REQUIRED azimuth_installed)
 
@@ -32,7 +30,7 @@ if(OpenMP_CXX_FOUND)
                                     ${CMAKE_CURRENT_BINARY_DIR}/consumer_find_package_openmp
                    --build-generator ${CMAKE_GENERATOR}
                    --build-options -DCMAKE_PREFIX_PATH=${prefix} -DCONSUMER_MODE=find_package
-                                   -DCONSUMER_OPENMP=ON
+                                   -DCONSUMER_OPENMP=ON -DCMAKE_BUILD_TYPE=Release
                    --test-command consumer)
   set_tests_properties(packaging_find_package_openmp PROPERTIES FIXTURES_REQUIRED azimuth_installed)
 endif()
@@ -43,7 +41,7 @@ add_test(NAME packaging_add_subdirectory
                                   ${CMAKE_CURRENT_BINARY_DIR}/consumer_add_subdirectory
                  --build-generator ${CMAKE_GENERATOR}
                  --build-options -DCONSUMER_MODE=add_subdirectory
-                                 -DAZIMUTH_SOURCE=${PROJECT_SOURCE_DIR}
+                                 -DAZIMUTH_SOURCE=${PROJECT_SOURCE_DIR} -DCMAKE_BUILD_TYPE=Release
                  --test-command consumer)
 
 # The installed rotor driver finds the installed data (relative to its own location): the
