@@ -63,6 +63,14 @@ inline double collective_slope(double a, double sigma, double mu, double ct) {
   const double vprime = std::max(std::sqrt(mu * mu + std::abs(ct) / 2), 0.02);
   return (a / 6) / (1 + sigma * a / (8 * vprime));
 }
+
+/// The damped Newton update of the collective [rad] for a CT/sigma error err at thrust
+/// coefficient ct: gain * err / slope, bounded by max_collective_step.
+inline double collective_step(const trim_options& opt, double err, double sigma, double mu,
+                              double ct) {
+  const double step = opt.gain * err / collective_slope(opt.lift_slope, sigma, mu, ct);
+  return std::clamp(step, -opt.max_collective_step, opt.max_collective_step);
+}
 }  // namespace detail
 
 /// Blade models with a small-angle hinge equilibrium (the rigid hinged blade): what
@@ -103,8 +111,7 @@ void quasi_static_start(Solver& solver, const trim_options& opt, int passes = 8)
       const double ct = analysis::thrust_coefficient(solver.loads().thrust, solver.flight().density,
                                                      omega, planform.radius);
       const double err = *opt.target_ct_over_sigma - ct / sigma;
-      double step = opt.gain * err / detail::collective_slope(opt.lift_slope, sigma, mu, ct);
-      step = std::clamp(step, -opt.max_collective_step, opt.max_collective_step);
+      const double step = detail::collective_step(opt, err, sigma, mu, ct);
       auto c = solver.control();
       c.collective += step;
       solver.set_controls(c);
@@ -158,8 +165,7 @@ bool window_revolution(Solver& solver, const trim_options& opt,
     const double err = *opt.target_ct_over_sigma - st.mean.ct_over_sigma;
     trimmed = std::abs(err) <=
               std::max(opt.ct_tolerance, opt.statistical_z * st.stddev.ct_over_sigma / root_w);
-    step = opt.gain * err / collective_slope(opt.lift_slope, sigma, mu, st.mean.ct);
-    step = std::clamp(step, -opt.max_collective_step, opt.max_collective_step);
+    step = collective_step(opt, err, sigma, mu, st.mean.ct);
   }
   const double ratio =
       prev_window ? analysis::window_change_ratio(*prev_window, st, opt.harmonic_tolerance,
@@ -251,8 +257,7 @@ trim_result run_to_periodic(Solver& solver, const trim_options& opt,
     if (opt.target_ct_over_sigma) {
       const double err = *opt.target_ct_over_sigma - sum.ct_over_sigma;
       trimmed = std::abs(err) <= opt.ct_tolerance && std::abs(last_update) < deg_to_rad(0.01);
-      double step = opt.gain * err / detail::collective_slope(opt.lift_slope, sigma, mu, sum.ct);
-      step = std::clamp(step, -opt.max_collective_step, opt.max_collective_step);
+      const double step = detail::collective_step(opt, err, sigma, mu, sum.ct);
       last_update = step;
       auto c = solver.control();
       c.collective += step;
