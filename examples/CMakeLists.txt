@@ -27,9 +27,6 @@ foreach(name IN LISTS azimuth_drivers)
     AZIMUTH_INSTALL_DATA_RELATIVE="${azimuth_data_relative}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
-# the harris driver's free-wake runners (rigid and elastic blades) in a second translation unit,
-# compiled beside main.cpp (the heaviest one)
-target_sources(harris PRIVATE harris/run_vpm.cpp)
 if(TARGET rotor)
   target_link_libraries(rotor PRIVATE tomlplusplus::tomlplusplus)
   install(DIRECTORY rotor/cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/azimuth/cases)
@@ -64,11 +61,20 @@ if(AZIMUTH_BUILD_TESTS)
                      --csv ${CMAKE_CURRENT_BINARY_DIR}/harris_beam_vpm_smoke.csv)
     set_tests_properties(example_harris_beam_vpm PROPERTIES
       PASS_REGULAR_EXPRESSION "elastic hinged blades.*wake vpm.*collective  4 0\\.0806 .* 2 NO")
-    # the beam with the free wake runs with float particles only
+    # every blade flies every wake, the beam with double-precision particles too (one revolution:
+    # unconverged, exit 3; the result line is what is checked)
     add_test(NAME example_harris_beam_vpm_double
-             COMMAND harris --blade beam --wake vpm --vpm-double --case collective:4 --revs 1)
+             COMMAND harris --blade beam --wake vpm --vpm-double --case collective:4 --revs 1
+                     --deg-per-step 30 --stations 8 --beam-elements 6 --beam-stiffness-scale 100)
     set_tests_properties(example_harris_beam_vpm_double PROPERTIES
-      PASS_REGULAR_EXPRESSION "--vpm-double.*float particles only")
+      PASS_REGULAR_EXPRESSION "elastic hinged blades.*wake vpm.*collective  4 0\\.0806 .* 1 NO")
+    # a test point is SWEEP:N with N whole: collective:1.5 and collective:1abc are errors
+    add_test(NAME example_harris_bad_case COMMAND harris --case collective:1.5)
+    set_tests_properties(example_harris_bad_case PROPERTIES
+      PASS_REGULAR_EXPRESSION "--case: takes SWEEP:N with N a whole number")
+    add_test(NAME example_harris_bad_case2 COMMAND harris --case collective:1abc)
+    set_tests_properties(example_harris_bad_case2 PROPERTIES
+      PASS_REGULAR_EXPRESSION "--case: takes SWEEP:N with N a whole number")
     add_test(NAME example_harris_bad_option COMMAND harris --wake nonsense)
     set_tests_properties(example_harris_bad_option PROPERTIES WILL_FAIL TRUE)
   endif()

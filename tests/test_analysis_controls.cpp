@@ -35,16 +35,16 @@ TEST_CASE("Fourier integration recovers the harmonics exactly despite higher har
   }
   REQUIRE(done);
   const auto r = acc.finish(1.2, 30.0, p, 0.1, 1.0);
-  CHECK(r.flap.beta0 == Approx(b0).epsilon(1e-13));
-  CHECK(r.flap.a1 == Approx(a1).epsilon(1e-12));
-  CHECK(r.flap.b1 == Approx(b1).epsilon(1e-12));
-  CHECK(r.flap.beta1c() == -r.flap.a1);
-  CHECK(r.lag.a1 == Approx(0.5 * a1).epsilon(1e-12));
+  CHECK(r.flap().beta0 == Approx(b0).epsilon(1e-13));
+  CHECK(r.flap().a1 == Approx(a1).epsilon(1e-12));
+  CHECK(r.flap().b1 == Approx(b1).epsilon(1e-12));
+  CHECK(r.flap().beta1c() == -r.flap().a1);
+  CHECK(r.lag().a1 == Approx(0.5 * a1).epsilon(1e-12));
   const double ct = 100.0 / (1.2 * pi * 4 * sq(60.0));
   CHECK(r.ct == Approx(ct).epsilon(1e-14));
   CHECK(r.cq == Approx(10.0 / (1.2 * pi * 4 * sq(60.0) * 2)).epsilon(1e-14));
   CHECK(r.ct_over_sigma == Approx(ct / (4 * 0.1 / (pi * 2))).epsilon(1e-14));
-  CHECK(analysis::tip_path_plane_angle(-0.02, r.flap) == Approx(-0.02 + a1));
+  CHECK(analysis::tip_path_plane_angle(-0.02, r.flap()) == Approx(-0.02 + a1));
   CHECK((r.hub_force - vec3(1, 2, 100)).norm() < 1e-12);
   CHECK((r.hub_moment - vec3(0.5, -0.25, -10)).norm() < 1e-12);
   // CP = P / (rho A (Omega R)^3) with P = Q Omega, i.e. CP = CQ; FM = CT^1.5 / (sqrt 2 CP)
@@ -53,7 +53,7 @@ TEST_CASE("Fourier integration recovers the harmonics exactly despite higher har
   CHECK(r.figure_of_merit == Approx(std::pow(ct, 1.5) / (std::sqrt(2.0) * cp)).epsilon(1e-14));
   REQUIRE(r.observables.size() == 2);
   CHECK(r.observables[1].name == "lag");
-  CHECK(r.observables[1].h.a1 == Approx(0.5 * a1).epsilon(1e-12));
+  CHECK(-r.observables[1].h.cos == Approx(0.5 * a1).epsilon(1e-12));  // Harris: a1 = -x1c
 }
 
 TEST_CASE("pitch law, collective references, rotor-speed and density ramps", "[controls]") {

@@ -101,8 +101,8 @@ TEST_CASE("Stiff articulated elastic blades reproduce the rigid hinged blades (H
     const auto e = harris::run_point(beam, c, to);
     REQUIRE(r.trim.converged);
     REQUIRE(e.trim.converged);
-    const auto& fr = r.trim.last.flap;
-    const auto& fe = e.trim.last.flap;
+    const auto& fr = r.trim.last.flap();
+    const auto& fe = e.trim.last.flap();
     INFO("collective " << index << ": rigid beta0 a1 b1 = " << rad_to_deg(fr.beta0) << " "
                        << rad_to_deg(fr.a1) << " " << rad_to_deg(fr.b1) << ", beam "
                        << rad_to_deg(fe.beta0) << " " << rad_to_deg(fe.a1) << " "

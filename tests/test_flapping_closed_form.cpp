@@ -96,7 +96,7 @@ TEST_CASE("time-marched flapping matches the closed form under its assumptions (
       REQUIRE(res.converged);
       const double sigma = chord / (pi * radius);
       const auto ref = classical(gamma, 1 + kspring, mu, lambda, th0, thtw, th1c, th1s, sigma * a);
-      const auto& h = res.last.flap;
+      const auto& h = res.last.flap();
       INFO("mu = " << mu << " spring " << kspring << ": beta0 " << rad_to_deg(h.beta0) << " vs "
                    << rad_to_deg(ref.beta0) << ", beta1c " << rad_to_deg(h.beta1c()) << " vs "
                    << rad_to_deg(ref.beta1c) << ", beta1s " << rad_to_deg(h.beta1s()) << " vs "

@@ -324,7 +324,7 @@ marched march_library(const flap_problem& p, double spring_ratio, int stations,
     }
   }
   out.h.sine[0] = 0;
-  const auto& last = res.last.flap;
+  const auto& last = res.last.flap();
   out.change_vs_summary =
       std::max({std::abs(out.h.cosine[0] - last.beta0), std::abs(out.h.cosine[1] - last.beta1c()),
                 std::abs(out.h.sine[1] - last.beta1s())});

@@ -116,21 +116,21 @@ TEST_CASE("full trim to zero flapping gives the closed-form cyclics (uniform inf
       INFO("mu " << mu << " spring " << spring << ": " << res.iterations << " iterations, "
                  << res.jacobians << " Jacobians, " << res.revolutions << " revolutions");
       REQUIRE(res.converged);
-      CHECK(rad_to_deg(std::abs(res.last.flap.a1)) < 1e-3);
-      CHECK(rad_to_deg(std::abs(res.last.flap.b1)) < 1e-3);
+      CHECK(rad_to_deg(std::abs(res.last.flap().a1)) < 1e-3);
+      CHECK(rad_to_deg(std::abs(res.last.flap().b1)) < 1e-3);
       const auto ref = zero_flapping_trim(cts * sigma, sigma * r.a, r.gamma, 1 + spring, mu,
                                           wp.fixed_lambda_i, r.thtw);
       const double th1c = -res.control.a1_cyclic, th1s = -res.control.b1_cyclic;
       INFO("theta1c " << rad_to_deg(th1c) << " vs " << rad_to_deg(ref.theta1c) << ", theta1s "
                       << rad_to_deg(th1s) << " vs " << rad_to_deg(ref.theta1s) << ", theta0 "
                       << rad_to_deg(res.control.collective) << " vs " << rad_to_deg(ref.theta0)
-                      << ", beta0 " << rad_to_deg(res.last.flap.beta0) << " vs "
+                      << ", beta0 " << rad_to_deg(res.last.flap().beta0) << " vs "
                       << rad_to_deg(ref.beta0) << " deg");
       // the closed form drops the higher harmonics and O(beta^2) kinematics (physics.md §2)
       CHECK(rad_to_deg(std::abs(th1c - ref.theta1c)) < 0.01);
       CHECK(rad_to_deg(std::abs(th1s - ref.theta1s)) < 0.01);
       CHECK(rad_to_deg(std::abs(res.control.collective - ref.theta0)) < 0.01);
-      CHECK(rad_to_deg(std::abs(res.last.flap.beta0 - ref.beta0)) < 0.01);
+      CHECK(rad_to_deg(std::abs(res.last.flap().beta0 - ref.beta0)) < 0.01);
     }
   }
 }
@@ -183,8 +183,8 @@ TEST_CASE(
   const auto thrust = full_trim(s0, tight_options(trim_target::thrust, cts));
   REQUIRE(thrust.converged);
   const auto& h = thrust.last;
-  const double mx = -blades / 2.0 * k * h.flap.b1, my = blades / 2.0 * k * h.flap.a1;
-  INFO("a1 " << rad_to_deg(h.flap.a1) << " b1 " << rad_to_deg(h.flap.b1) << " deg: Mx "
+  const double mx = -blades / 2.0 * k * h.flap().b1, my = blades / 2.0 * k * h.flap().a1;
+  INFO("a1 " << rad_to_deg(h.flap().a1) << " b1 " << rad_to_deg(h.flap().b1) << " deg: Mx "
              << h.hub_moment.x() << " vs spring " << mx << ", My " << h.hub_moment.y()
              << " vs spring " << my << " N m");
   // (the lag-root part is 0.1% here)
@@ -197,8 +197,8 @@ TEST_CASE(
   const auto hub = full_trim(s2, tight_options(trim_target::thrust_and_hub_moments, cts));
   REQUIRE(flap.converged);
   REQUIRE(hub.converged);
-  INFO("hub-moment trim: a1 " << rad_to_deg(hub.last.flap.a1) << " b1 "
-                              << rad_to_deg(hub.last.flap.b1) << " deg, A1 "
+  INFO("hub-moment trim: a1 " << rad_to_deg(hub.last.flap().a1) << " b1 "
+                              << rad_to_deg(hub.last.flap().b1) << " deg, A1 "
                               << rad_to_deg(hub.control.a1_cyclic) << " vs "
                               << rad_to_deg(flap.control.a1_cyclic) << ", B1 "
                               << rad_to_deg(hub.control.b1_cyclic) << " vs "
@@ -206,7 +206,7 @@ TEST_CASE(
                               << hub.last.hub_moment.x() << ", " << hub.last.hub_moment.y());
   // zero mean hub moment leaves only the lag-root part: flapping of 1e-4 deg, against 0.6 deg
   // untrimmed
-  CHECK(rad_to_deg(std::hypot(hub.last.flap.a1, hub.last.flap.b1)) < 1e-3);
+  CHECK(rad_to_deg(std::hypot(hub.last.flap().a1, hub.last.flap().b1)) < 1e-3);
   CHECK(rad_to_deg(std::abs(hub.control.a1_cyclic - flap.control.a1_cyclic)) < 1e-3);
   CHECK(rad_to_deg(std::abs(hub.control.b1_cyclic - flap.control.b1_cyclic)) < 1e-3);
 }

@@ -25,7 +25,7 @@ void compare_with(const std::string& reference) {
         harris::run_point(solver, c, harris::trim_for(c, solver.blade().planform(), true));
     INFO(c.sweep << ":" << c.index);
     REQUIRE(r.trim.converged);
-    const auto& f = r.trim.last.flap;
+    const auto& f = r.trim.last.flap();
     const double d0 = std::abs(rad_to_deg(f.beta0) - ref.number(i, "beta0_deg"));
     const double d1 = std::abs(rad_to_deg(f.a1) - ref.number(i, "a1_deg"));
     const double d2 = std::abs(rad_to_deg(f.b1) - ref.number(i, "b1_deg"));

@@ -123,12 +123,12 @@ TEST_CASE(
   // last = the mean of the last five revolutions flown, scatter = their sample deviation,
   // computed here from the values the stand-in drew
   const auto from = static_cast<std::size_t>(r.revolutions - 5);
-  CHECK(r.last.flap.beta0 == Approx(sample_mean(s.beta0_of_rev, from, 5)).epsilon(1e-9));
-  CHECK(r.scatter.flap.beta0 == Approx(sample_sd(s.beta0_of_rev, from, 5)).epsilon(1e-6));
-  CHECK(r.last.flap.a1 == Approx(s.a1).epsilon(1e-9));
-  CHECK(r.scatter.flap.a1 == Approx(0).margin(1e-12));
+  CHECK(r.last.flap().beta0 == Approx(sample_mean(s.beta0_of_rev, from, 5)).epsilon(1e-9));
+  CHECK(r.scatter.flap().beta0 == Approx(sample_sd(s.beta0_of_rev, from, 5)).epsilon(1e-6));
+  CHECK(r.last.flap().a1 == Approx(s.a1).epsilon(1e-9));
+  CHECK(r.scatter.flap().a1 == Approx(0).margin(1e-12));
   // and the mean is the true one within 3 standard errors of a five-revolution mean
-  CHECK(std::abs(r.last.flap.beta0 - s.beta0) <= 3 * s.sd_beta0 / std::sqrt(5.0));
+  CHECK(std::abs(r.last.flap().beta0 - s.beta0) <= 3 * s.sd_beta0 / std::sqrt(5.0));
 }
 
 TEST_CASE("windowed periodicity: a drift larger than the scatter is not taken for convergence",

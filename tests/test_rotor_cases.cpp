@@ -13,7 +13,7 @@
 
 #include "azimuth/io/csv.hpp"
 #include "azimuth/io/rotor_case_reader.hpp"
-#include "azimuth/solver/rotor_case.hpp"
+#include "azimuth/case/run.hpp"
 #include "azimuth_examples/harris_rotor.hpp"
 
 using namespace azimuth;
@@ -153,8 +153,8 @@ TEST_CASE("the Harris case gives the Harris driver's flapping at collective:4", 
   // the case file's path: the rotor driver's reader and run_rotor_case (full trim on thrust)
   const auto r = run_rotor_case(shipped("harris_collective4.toml"));
   REQUIRE(r.trim.converged);
-  const auto& a = h.trim.last.flap;
-  const auto& b = r.trim.last.flap;
+  const auto& a = h.trim.last.flap();
+  const auto& b = r.trim.last.flap();
   INFO("harris driver: beta0 " << rad_to_deg(a.beta0) << " a1 " << rad_to_deg(a.a1) << " b1 "
                                << rad_to_deg(a.b1) << "; case file: beta0 " << rad_to_deg(b.beta0)
                                << " a1 " << rad_to_deg(b.a1) << " b1 " << rad_to_deg(b.b1)
@@ -231,7 +231,7 @@ TEST_CASE("a run that diverges leaves one valid CSV row per finished revolution"
     try {
       (void)run_rotor_case(c, [&](const trim_revolution& r) {
         w.write_row({std::to_string(r.summary.revolution), io::field(r.summary.ct),
-                     io::field(rad_to_deg(r.summary.lag.beta0))});
+                     io::field(rad_to_deg(r.summary.lag().beta0))});
         ++rows;
       });
     } catch (const divergence_error& e) {

@@ -70,16 +70,16 @@ TEST_CASE("hover: thrust and momentum inflow agree with blade-element momentum t
   const double ct_ref = s * s;
   // coning tilts the lift by cos(beta0) (~0.1% here): the closed form assumes small angles
   CHECK(r.last.ct == Approx(ct_ref).epsilon(2e-3));
-  CHECK(solver.wake().lambda_0() == Approx(std::sqrt(r.last.ct / 2)).epsilon(1e-4));
+  CHECK(solver.wake_state().lambda_0 == Approx(std::sqrt(r.last.ct / 2)).epsilon(1e-4));
   // the hover flapping is axisymmetric
-  CHECK(std::abs(r.last.flap.a1) < 1e-9);
-  CHECK(std::abs(r.last.flap.b1) < 1e-9);
+  CHECK(std::abs(r.last.flap().a1) < 1e-9);
+  CHECK(std::abs(r.last.flap().b1) < 1e-9);
   // coning: nu = 1 hover closed form beta0 = gamma (theta0/8 + theta_tw/10 - lambda/6)
   const auto& bl = solver.blade();
   const double gamma =
       f.density * a * 0.1 * std::pow(2.0, 4) / bl.moments_about_flap_hinge().second_moment;
   const double lam = std::sqrt(r.last.ct / 2);
-  CHECK(r.last.flap.beta0 == Approx(gamma * (theta0 / 8 + thtw / 10 - lam / 6)).epsilon(3e-3));
+  CHECK(r.last.flap().beta0 == Approx(gamma * (theta0 / 8 + thtw / 10 - lam / 6)).epsilon(3e-3));
   // rotor loads: thrust and torque are what the per-blade section loads add up to, summed here
   // independently (thrust from the normal force, torque from the in-plane force's arm about the
   // shaft) over every station of the current snapshot
@@ -102,8 +102,8 @@ TEST_CASE("hover: thrust and momentum inflow agree with blade-element momentum t
   const double cq = solver.loads().torque / (f.density * pi * std::pow(2.0, 3) * sq(omega * 2.0));
   // (at one instant within 1e-4: the flapping transient's residual beta' ~ 1e-7 rad/rev adds to
   // UP; over the revolution it averages out)
-  CHECK(cq == Approx(solver.wake().lambda_0() * ct).epsilon(1e-4));
-  CHECK(r.last.cq == Approx(r.last.ct * solver.wake().lambda_0()).epsilon(1e-6));
+  CHECK(cq == Approx(solver.wake_state().lambda_0 * ct).epsilon(1e-4));
+  CHECK(r.last.cq == Approx(r.last.ct * solver.wake_state().lambda_0).epsilon(1e-6));
 }
 
 TEST_CASE("trim to a target CT/sigma converges to the target", "[solver][trim]") {
@@ -130,7 +130,7 @@ TEST_CASE("trim to a target CT/sigma converges to the target", "[solver][trim]")
   trim_options to;
   to.target_ct_over_sigma = 0.07;
   to.lift_slope = 5.7;
-  quasi_static_start(solver, to);
+  blade::quasi_static_start(solver, to);
   const auto r = run_to_periodic(solver, to);
   REQUIRE(r.converged);
   CHECK(r.last.ct_over_sigma == Approx(0.07).margin(2e-5));
@@ -223,9 +223,9 @@ TEST_CASE("a spin-up and density ramp end in the same periodic state as a direct
   const auto b = run_to_periodic(ramped, to);
   REQUIRE(a.converged);
   REQUIRE(b.converged);
-  CHECK(std::abs(rad_to_deg(a.last.flap.beta0 - b.last.flap.beta0)) < 1e-3);
-  CHECK(std::abs(rad_to_deg(a.last.flap.a1 - b.last.flap.a1)) < 1e-3);
-  CHECK(std::abs(rad_to_deg(a.last.flap.b1 - b.last.flap.b1)) < 1e-3);
+  CHECK(std::abs(rad_to_deg(a.last.flap().beta0 - b.last.flap().beta0)) < 1e-3);
+  CHECK(std::abs(rad_to_deg(a.last.flap().a1 - b.last.flap().a1)) < 1e-3);
+  CHECK(std::abs(rad_to_deg(a.last.flap().b1 - b.last.flap().b1)) < 1e-3);
   CHECK(a.last.ct == Approx(b.last.ct).epsilon(1e-4));
 }
 
@@ -318,9 +318,9 @@ TEST_CASE("adaptive Dormand-Prince and fixed-step RK4 give the same periodic fla
   const auto b = run(integrate::dopri5{1e-11, 1e-9});
   REQUIRE(a.converged);
   REQUIRE(b.converged);
-  CHECK(rad_to_deg(std::abs(a.last.flap.beta0 - b.last.flap.beta0)) < 1e-4);
-  CHECK(rad_to_deg(std::abs(a.last.flap.a1 - b.last.flap.a1)) < 1e-4);
-  CHECK(rad_to_deg(std::abs(a.last.flap.b1 - b.last.flap.b1)) < 1e-4);
+  CHECK(rad_to_deg(std::abs(a.last.flap().beta0 - b.last.flap().beta0)) < 1e-4);
+  CHECK(rad_to_deg(std::abs(a.last.flap().a1 - b.last.flap().a1)) < 1e-4);
+  CHECK(rad_to_deg(std::abs(a.last.flap().b1 - b.last.flap().b1)) < 1e-4);
 }
 
 TEST_CASE("a runaway lag stops with a divergence error naming blade, degree and revolution",
@@ -345,7 +345,7 @@ TEST_CASE("a runaway lag stops with a divergence error naming blade, degree and 
     const auto r = run_to_periodic(solver, to);
     // periodicity covers the lag harmonics: a run that has not stopped must not be "converged"
     FAIL("no divergence error; converged = " << r.converged << ", lag0 = "
-                                             << rad_to_deg(r.last.lag.beta0) << " deg");
+                                             << rad_to_deg(r.last.lag().beta0) << " deg");
   } catch (const divergence_error& e) {
     const std::string what = e.what();
     INFO(what);
@@ -417,14 +417,14 @@ TEST_CASE("the start-up passes solve the hover momentum balance, with and withou
     wp.root_cutout = 0.15;
     rotor_solver solver(blade::rigid_hinged(p), wake::frozen<wake::uniform>(wp), foil,
                         integrate::rk4{}, 4, c, f);
-    const double initial = solver.wake().lambda_0();
+    const double initial = solver.wake_state().lambda_0;
     std::vector<double> ct;
     const auto r =
         run_to_periodic(solver, trim_options{}, [&](const auto& s) { ct.push_back(s.ct); });
     INFO("tip loss " << wp.tip_loss << ", root loss " << wp.root_loss << ": initial lambda_0 "
-                     << initial << ", periodic " << solver.wake().lambda_0());
+                     << initial << ", periodic " << solver.wake_state().lambda_0);
     REQUIRE(r.converged);
-    CHECK(initial == Approx(solver.wake().lambda_0()).epsilon(0.01));
+    CHECK(initial == Approx(solver.wake_state().lambda_0).epsilon(0.01));
     // and the first revolution flies the final thrust already (it was twice as large)
     CHECK(ct.front() == Approx(r.last.ct).epsilon(0.02));
   }

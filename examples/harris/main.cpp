@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -17,103 +18,138 @@
 #endif
 
 #include "azimuth/airfoil/airfoil.hpp"
+#include "azimuth/case/rotor_view.hpp"
+#include "azimuth/io/vtk.hpp"
 #include "azimuth/solver/observers.hpp"
-#include "driver.hpp"
+#include "azimuth_examples/data_dir.hpp"
+#include "azimuth_examples/harris_rotor.hpp"
 
 using namespace azimuth;
 
 namespace {
 
-using harris_driver::options;
-using harris_driver::point;
-using harris_driver::runner;
+/// The command line of the harris driver: how the points are flown (harris::run_settings) and
+/// what is written.
+struct options {
+  std::string wake = "drees";
+  std::string trim = "thrust";
+  std::string sweep = "all";
+  std::vector<std::string> cases;  // SWEEP:N
+  int revs = 80;
+  int steps_per_rev = 36;
+  int stations = 24;
+  std::string csv, history, time_history;
+  std::string data = azimuth_examples::default_data_dir();
+  bool progress = false;
+  bool tip_loss = false;
+  int threads = 0;
+  // free vortex particle wake (--wake vpm)
+  double deg_per_step = 10;  // azimuth per time step [deg] (docs/free_wake.md, convergence)
+  wake::vortex_particles_params vpm = harris::run_settings::default_particles();
+  double removal_radii = 3;         // remove particles farther than this many radii from the hub
+  double density_ramp_revs = 0;     // smooth start: density ramp [rev]
+  double inboard_cutoff_radii = 0;  // no shedding inboard of this fraction of R ...
+  double inboard_cutoff_revs = 0;   // ... during the first this many revolutions
+  double tolerance_deg = 0;         // periodicity tolerance [deg]; 0: 0.002 (frozen) or 0.02 (vpm)
+  int average_revs = 0;  // vpm: periodicity on means of windows of N revs; 0: 5 in hover, else 1
+  std::string vtk;
+  int vtk_every = 0;
+  bool vpm_double = false;
+  std::string evaluator = "direct";  // faster than the tree at <= 40k particles (free_wake.md)
+  // blade model: rigid hinged (default) or elastic hinged (Hodges beam)
+  std::string blade = "rigid";
+  double beam_stiffness_scale = 1;  // factor on the elastic blade's assumed stiffnesses
+  int beam_elements = 16;
+};
 
-template <class Law>
-point run_case(const harris::test_case& c, const options& o, const airfoil::table& foil) {
+using point = harris::point_result;
+
+// How the points are flown (the case layer's settings) from the command line.
+harris::run_settings settings_of(const options& o) {
   harris::run_settings rs;
   rs.stations = o.stations;
-  rs.steps_per_revolution = o.steps_per_rev;
+  rs.trim = o.trim == "thrust";
+  rs.max_revolutions = o.revs;
+  rs.progress = o.progress;
+  if (o.tolerance_deg > 0) rs.harmonic_tolerance = deg_to_rad(o.tolerance_deg);
+  rs.blade = o.blade == "beam" ? blade_kind::beam : blade_kind::rigid;
+  rs.stiffness_scale = o.beam_stiffness_scale;
+  rs.elements = o.beam_elements;
+  rs.wake = *parse_wake_kind(o.wake);
   rs.tip_loss = o.tip_loss;
-  auto solver = harris::make_solver<Law>(c, foil, rs);
-  trim_options to = harris::trim_for(c, solver.blade().planform(), o.trim == "thrust");
-  to.max_revolutions = o.revs;
-  to.progress = o.progress;
-  if (o.tolerance_deg > 0) to.harmonic_tolerance = deg_to_rad(o.tolerance_deg);
-  std::optional<time_history_writer> th;
-  if (!o.time_history.empty())
-    th.emplace(time_history_writer::for_blade<blade::rigid_hinged>(
-        o.time_history + "_" + c.sweep + "_" + std::to_string(c.index) + ".csv", harris::blades));
-  return harris::run_point(solver, c, to, [&th](const auto& s) {
-    if (th) (*th)(s);
-  });
-}
-
-// Elastic hinged blades (Hodges beam, generalized-alpha) with the frozen inflow Law.
-template <class Law>
-point run_beam_case(const harris::test_case& c, const options& o, const airfoil::table& foil) {
-  harris::run_settings rs;
-  rs.stations = o.stations;
-  rs.steps_per_revolution = o.steps_per_rev;
-  rs.tip_loss = o.tip_loss;
-  auto solver = harris::make_beam_solver<Law>(c, foil, rs, o.beam_stiffness_scale, o.beam_elements);
-  trim_options to = harris::trim_for(c, solver.blade().planform(), o.trim == "thrust");
-  to.max_revolutions = o.revs;
-  to.progress = o.progress;
-  if (o.tolerance_deg > 0) to.harmonic_tolerance = deg_to_rad(o.tolerance_deg);
-  std::optional<time_history_writer> th;
-  if (!o.time_history.empty())
-    th.emplace(time_history_writer::for_blade<blade::elastic_blade>(
-        o.time_history + "_" + c.sweep + "_" + std::to_string(c.index) + ".csv", harris::blades));
-  return harris::run_point(solver, c, to, [&th](const auto& s) {
-    if (th) (*th)(s);
-  });
-}
-
-const std::map<std::string, runner>& beam_runners() {
-  static const std::map<std::string, runner> m = {
-      {"uniform", &run_beam_case<wake::uniform>},
-      {"drees", &run_beam_case<wake::drees>},
-      {"coleman", &run_beam_case<wake::coleman>},
-      {"pitt_peters", &run_beam_case<wake::pitt_peters>},
-      {"payne", &run_beam_case<wake::payne>},
-      {"white_blake", &run_beam_case<wake::white_blake>},
-      {"howlett", &run_beam_case<wake::howlett>}};
-  return m;
-}
-
-const std::map<std::string, runner>& runners() {
-  static const std::map<std::string, runner> m = {
-      {"uniform", &run_case<wake::uniform>}, {"drees", &run_case<wake::drees>},
-      {"coleman", &run_case<wake::coleman>}, {"pitt_peters", &run_case<wake::pitt_peters>},
-      {"payne", &run_case<wake::payne>},     {"white_blake", &run_case<wake::white_blake>},
-      {"howlett", &run_case<wake::howlett>}};
-  return m;
-}
-
-runner pick(const options& o) {
   if (o.wake == "vpm") {
-    if (o.blade == "beam" && o.vpm_double)
-      throw CLI::ValidationError("--vpm-double",
-                                 "--blade beam --wake vpm runs with float particles only");
-    return harris_driver::free_wake_runner(o);  // run_vpm.cpp
+    rs.steps_per_revolution = static_cast<int>(std::lround(360.0 / o.deg_per_step));
+    rs.particles = o.vpm;
+    rs.removal_radii = o.removal_radii;
+    rs.inboard_cutoff_radii = o.inboard_cutoff_radii;
+    rs.inboard_cutoff_revs = o.inboard_cutoff_revs;
+    rs.double_precision = o.vpm_double;
+    rs.tree = o.evaluator == "tree";
+    rs.density_ramp_revs = o.density_ramp_revs;
+    rs.averaging_revolutions = o.average_revs;
+  } else {
+    rs.steps_per_revolution = o.steps_per_rev;
   }
-  if (o.blade == "beam") return beam_runners().at(o.wake);
-  return runners().at(o.wake);
+  return rs;
+}
+
+// One test point: its rotor case, then the runner, with the step observers of the command line
+// (time history, VTK of the wake, the free wake's progress line).
+point run_case(const harris::test_case& c, const options& o, const airfoil::table& foil) {
+  const harris::run_settings rs = settings_of(o);
+  const rotor_case k = harris::make_case(c, foil, rs);
+  const std::string tag = c.sweep + "_" + std::to_string(c.index);
+  const bool blade_beam = rs.blade == blade_kind::beam;
+  std::optional<time_history_writer> th;
+  if (!o.time_history.empty())
+    th.emplace(o.time_history + "_" + tag + ".csv", harris::blades,
+               blade_beam ? std::span<const observable_info>(blade::elastic_blade::observables)
+                          : std::span<const observable_info>(blade::rigid_hinged::observables));
+  std::optional<io::vtk_series> vtk;
+  if (!o.vtk.empty()) vtk.emplace(o.vtk, "harris_" + tag);
+  const int n = rs.steps_per_revolution;
+  const long total = static_cast<long>(o.revs + 1) * n;
+  const bool free_wake = rs.wake == wake_kind::vpm;
+  const auto t0 = std::chrono::steady_clock::now();
+  return harris::run_point(k, c, [&](const rotor_view& s) {
+    if (th) (*th)(s);
+    if (vtk && o.vtk_every > 0 && s.step_index() % o.vtk_every == 0) s.write_vtk(*vtk);
+    if (free_wake && o.progress && s.step_index() % std::max(1, n / 4) == 0) {
+      const double el =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double per = el / static_cast<double>(s.step_index());
+      std::fprintf(stderr,
+                   "%s:%d  rev %ld  step %ld  particles %zu  %.1f ms/step  ETA <= %.0f s  "
+                   "(circulation: %.1f iterations per solve, %ld unconverged)\n",
+                   c.sweep.c_str(), c.index, s.step_index() / n + 1, s.step_index(),
+                   s.particle_count(), 1e3 * per,
+                   per * static_cast<double>(total - s.step_index()),
+                   s.coupling().evaluations
+                       ? double(s.coupling().iterations) / double(s.coupling().evaluations)
+                       : 0.0,
+                   s.coupling().unconverged);
+    }
+  });
 }
 
 std::vector<harris::test_case> select(const std::vector<harris::test_case>& all, const options& o) {
   std::vector<harris::test_case> out;
   std::vector<std::pair<std::string, int>> wanted;
   for (const auto& v : o.cases) {
+    // SWEEP:N with N a whole positive number, nothing after it ("collective:1.5" and
+    // "collective:1abc" are errors, not collective:1)
     const auto colon = v.find(':');
     int n = 0;
-    try {
-      n = colon == std::string::npos ? 0 : std::stoi(v.substr(colon + 1));
-    } catch (const std::exception&) {
-      n = 0;
+    bool whole = false;
+    if (colon != std::string::npos) {
+      const char* first = v.data() + colon + 1;
+      const char* last = v.data() + v.size();
+      const auto r = std::from_chars(first, last, n);
+      whole = r.ec == std::errc{} && r.ptr == last && first != last;
     }
-    if (colon == std::string::npos || n <= 0)
-      throw CLI::ValidationError("--case", "takes SWEEP:N (N >= 1), got '" + v + "'");
+    if (colon == std::string::npos || !whole || n <= 0)
+      throw CLI::ValidationError("--case", "takes SWEEP:N with N a whole number >= 1, got '" +
+                                               v + "'");
     const std::string s = v.substr(0, colon);
     const bool found = std::any_of(all.begin(), all.end(),
                                    [&](const auto& c) { return c.sweep == s && c.index == n; });
@@ -139,7 +175,9 @@ io::csv_writer open_results(const std::string& path) {
 }
 
 void write_result(io::csv_writer& w, const point& r, const options& o) {
-  const auto& f = r.trim.last.flap;
+  const auto f = r.flap();
+  const auto& last = r.last();
+  const auto* flap = last.find(observable_role::flapping);
   w.write_row({r.c.sweep,
                std::to_string(r.c.index),
                io::field(r.c.mu, 5),
@@ -152,13 +190,13 @@ void write_result(io::csv_writer& w, const point& r, const options& o) {
                io::field(rad_to_deg(f.beta1c()), 6),
                io::field(rad_to_deg(f.beta1s()), 6),
                io::field(r.c.shaft_deg + rad_to_deg(f.a1), 6),
-               io::field(rad_to_deg(r.trim.last.lag.beta0), 6),
-               io::field(r.trim.last.ct, 6),
-               io::field(r.trim.last.cq, 6),
-               io::field(rad_to_deg(r.trim.last.flap_min), 6),
-               io::field(rad_to_deg(r.trim.last.flap_max), 6),
-               std::to_string(r.trim.revolutions),
-               r.trim.converged ? "1" : "0",
+               io::field(rad_to_deg(last.lag().beta0), 6),
+               io::field(last.ct, 6),
+               io::field(last.cq, 6),
+               io::field(rad_to_deg(flap ? flap->min : 0.0), 6),
+               io::field(rad_to_deg(flap ? flap->max : 0.0), 6),
+               std::to_string(r.run.trim.revolutions),
+               r.run.converged ? "1" : "0",
                o.wake,
                io::field(r.seconds, 4),
                o.blade});
@@ -175,22 +213,28 @@ void print_tables(const std::vector<point>& results, const options& o) {
   std::printf("%-10s %2s %6s %7s %8s %8s %7s %7s %7s %8s %5s %s\n", "sweep", "#", "mu", "shaft",
               "theta75", "CT/sig", "beta0", "a1", "b1", "a_tpp", "revs", "conv");
   for (const auto& r : results) {
-    const auto& f = r.trim.last.flap;
+    const auto f = r.flap();
     std::printf("%-10s %2d %6.4f %7.3f %8.3f %8.5f %7.3f %7.3f %7.3f %8.3f %5d %s\n",
                 r.c.sweep.c_str(), r.c.index, r.c.mu, r.c.shaft_deg, r.theta75_deg, r.ct_over_sigma,
                 rad_to_deg(f.beta0), rad_to_deg(f.a1), rad_to_deg(f.b1),
-                r.c.shaft_deg + rad_to_deg(f.a1), r.trim.revolutions,
-                r.trim.converged ? "yes" : "NO");
+                r.c.shaft_deg + rad_to_deg(f.a1), r.run.trim.revolutions,
+                r.run.converged ? "yes" : "NO");
   }
-  for (const auto& r : results)
-    if (r.trim.averaged_revolutions > 1) {
-      const auto& sd = r.trim.scatter;
+  for (const auto& r : results) {
+    for (const auto& fc : r.run.failed_checks)
+      std::printf("%s:%d: not converged: %s\n", r.c.sweep.c_str(), r.c.index, fc.what.c_str());
+    if (r.run.averaged_revolutions > 1) {
+      // the standard deviations of the flap angle's mean and harmonics (those of a1 and b1 are
+      // those of its cos and sin coefficients)
+      const auto* sd = r.run.scatter.find(observable_role::flapping);
+      const analysis::harmonics h = sd ? sd->h : analysis::harmonics{};
       std::printf(
           "%s:%d: means of the last %d revolutions; scatter (1 sd) beta0 %.3f a1 %.3f "
           "b1 %.3f deg, CT/sigma %.5f\n",
-          r.c.sweep.c_str(), r.c.index, r.trim.averaged_revolutions, rad_to_deg(sd.flap.beta0),
-          rad_to_deg(sd.flap.a1), rad_to_deg(sd.flap.b1), r.ct_over_sigma_scatter);
+          r.c.sweep.c_str(), r.c.index, r.run.averaged_revolutions, rad_to_deg(h.mean),
+          rad_to_deg(h.cos), rad_to_deg(h.sin), r.ct_over_sigma_scatter);
     }
+  }
   const auto cmp = harris::compare_collective(results, o.data);
   if (cmp.rows.empty()) return;
   std::printf("\nCollective sweep vs Harris (measured) and SMARTROTOR (thesis), deg\n");
@@ -214,9 +258,18 @@ int main(int argc, char** argv) {
   CLI::App app{
       "harris: the Harris (1972) CH-47C model rotor, 17 test points (rigid hinged "
       "blades), trimmed to the measured thrust and run to a periodic state"};
+  // a number > 0 and finite, said plainly (CLI::PositiveNumber prints its 309-digit range)
+  const CLI::Validator positive_finite(
+      [](std::string& v) -> std::string {
+        double x = 0;
+        const auto r = std::from_chars(v.data(), v.data() + v.size(), x);
+        if (r.ec != std::errc{} || r.ptr != v.data() + v.size()) return "not a number: " + v;
+        if (!(std::isfinite(x) && x > 0)) return "must be a finite number > 0, got " + v;
+        return {};
+      },
+      "NUMBER > 0");
   std::vector<std::string> wakes;
-  for (const auto& [name, fn] : runners()) wakes.push_back(name);
-  wakes.push_back("vpm");
+  for (const auto& w : wake_kinds) wakes.emplace_back(w.name);
   app.add_option("--wake", o.wake, "inflow model")
       ->check(CLI::IsMember(wakes))
       ->capture_default_str();
@@ -248,13 +301,13 @@ int main(int argc, char** argv) {
   app.add_flag("--tip-loss", o.tip_loss, "Prandtl tip loss on the frozen inflow");
   app.add_option("--blade", o.blade,
                  "rigid: rigid hinged blades (RK4); beam: elastic hinged blades on the Hodges "
-                 "beam (generalized-alpha; any --wake, float particles with vpm), assumed "
+                 "beam (generalized-alpha; any --wake), assumed "
                  "stiffness in docs/elastic_blade.md")
       ->check(CLI::IsMember({"rigid", "beam"}))
       ->capture_default_str();
   app.add_option("--beam-stiffness-scale", o.beam_stiffness_scale,
                  "factor on every stiffness of the elastic blade (--blade beam)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_finite)
       ->capture_default_str();
   app.add_option("--beam-elements", o.beam_elements, "beam elements per blade (--blade beam)")
       ->check(CLI::Range(2, 1000))
@@ -341,12 +394,11 @@ int main(int argc, char** argv) {
   try {
     if (o.wake == "vpm") {
       const double n = 360.0 / o.deg_per_step;
-      if (std::abs(n - std::round(n)) > 1e-9)
+      if (!(std::abs(n - std::round(n)) <= 1e-9))
         throw CLI::ValidationError("--deg-per-step", "360 / D must be an integer, got D = " +
                                                          std::to_string(o.deg_per_step));
       if (!o.vtk.empty() && o.vtk_every == 0) o.vtk_every = static_cast<int>(std::round(n));
     }
-    const runner run = pick(o);
     const auto all = harris::read_conditions(o.data + "/harris_conditions.csv");
     const auto cases = select(all, o);
     const airfoil::table foil(airfoil::read_cld(o.data + "/23573.cld"));
@@ -367,7 +419,7 @@ int main(int argc, char** argv) {
 #pragma omp parallel for schedule(dynamic, 1) num_threads(nthreads)
     for (std::size_t i = 0; i < cases.size(); ++i) {
       try {
-        results[i] = run(cases[i], o, foil);
+        results[i] = run_case(cases[i], o, foil);
 #pragma omp critical(harris_output)
         {
           const auto& r = results[i];
@@ -378,8 +430,8 @@ int main(int argc, char** argv) {
                   {r.c.sweep, std::to_string(r.c.index), io::field(psi, 6), io::field(beta, 7)});
           if (o.progress || csv)
             std::fprintf(stderr, "[%zu/%zu] %s:%d  %d revs  %s  %.3f s\n", i + 1, cases.size(),
-                         cases[i].sweep.c_str(), cases[i].index, r.trim.revolutions,
-                         r.trim.converged ? "converged" : "NOT converged", r.seconds);
+                         cases[i].sweep.c_str(), cases[i].index, r.run.trim.revolutions,
+                         r.run.converged ? "converged" : "NOT converged", r.seconds);
         }
       } catch (...) {
         errors[i] = std::current_exception();
@@ -396,7 +448,7 @@ int main(int argc, char** argv) {
     std::printf("\n%zu points in %.3f s wall (%d threads), %.3f s summed over points\n",
                 results.size(), wall, nthreads, cpu);
     const bool all_converged =
-        std::all_of(results.begin(), results.end(), [](const auto& r) { return r.trim.converged; });
+        std::all_of(results.begin(), results.end(), [](const auto& r) { return r.run.converged; });
     return all_converged ? 0 : 3;
   } catch (const CLI::Error& e) {
     return app.exit(e);

@@ -14,7 +14,8 @@
 
 #include "azimuth/airfoil/airfoil.hpp"
 #include "azimuth/io/csv.hpp"
-#include "azimuth/wake/free_wake_vtk.hpp"
+#include "azimuth/case/run.hpp"
+#include "azimuth/wake/momentum.hpp"
 #include "azimuth_examples/data_dir.hpp"
 #include "azimuth_examples/harris_rotor.hpp"
 #include "azimuth_examples/hover.hpp"
@@ -80,61 +81,76 @@ int main(int argc, char** argv) {
     harris::run_settings rs;
     rs.stations = stations;
     rs.steps_per_revolution = static_cast<int>(std::lround(n));
-    wp.removal_distance = removal_radii * harris::radius;
+    rs.trim = trim == "thrust";
 
     // frozen uniform inflow (momentum theory), trimmed to the same target
-    auto frozen = harris::make_solver<wake::uniform>(c, foil, rs);
-    const auto to_frozen = harris::trim_for(c, frozen.blade().planform(), trim == "thrust");
-    const auto fr = harris::run_point(frozen, c, to_frozen);
+    harris::run_settings rf = rs;
+    rf.wake = wake_kind::uniform;
+    const auto fr = harris::run_point(harris::make_case(c, foil, rf), c);
 
-    auto solver = harris::make_vpm_solver(c, foil, rs, wp);
-    auto to = harris::trim_for(c, solver.blade().planform(), trim == "thrust");
-    to.max_revolutions = revs;
-    to.min_revolutions = revs;  // a fixed-length run: the wake of hover develops for long
-    to.harmonic_tolerance = deg_to_rad(0.02);
+    // the free wake: a fixed-length run (the wake of hover develops for long), revolution
+    // against revolution
+    rs.wake = wake_kind::vpm;
+    rs.particles = wp;
+    rs.removal_radii = removal_radii;
+    rs.averaging_revolutions = 1;
+    rs.max_revolutions = revs;
+    rs.harmonic_tolerance = deg_to_rad(0.02);
+    rotor_case k = harris::make_case(c, foil, rs);
+    k.trim.periodic.min_revolutions = revs;
     std::optional<io::csv_writer> out;
     if (!csv.empty())
       out.emplace(csv, std::vector<std::string>{"revolution", "ct", "cq", "ct_over_sigma",
                                                 "figure_of_merit", "collective_deg", "particles"});
     const auto t0 = std::chrono::steady_clock::now();
     hover::inflow_average avg(stations);
-    auto on_step = [&](const auto& s) {
+    const long last_step = static_cast<long>(revs) * rs.steps_per_revolution;
+    std::size_t particles = 0;
+    std::vector<wake::tip_particle> tip;
+    std::optional<io::vtk_series> series;
+    if (!vtk.empty()) series.emplace(vtk, "hover");
+    run_options ro;
+    ro.on_step = [&](const rotor_view& s) {
+      particles = s.particle_count();
       if (s.step_index() > static_cast<long>(revs - 1) * rs.steps_per_revolution)
-        avg.add(s.snapshot(), s.rotor_speed() * harris::radius);
+        avg.add(s.snapshot(), s.control().rotor_speed(s.time()) * harris::radius);
+      if (s.step_index() == last_step) {
+        tip = s.tip_vortex(0);
+        if (series) s.write_vtk(*series);
+      }
       if (progress && s.step_index() % rs.steps_per_revolution == 0) {
         const double el =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::fprintf(stderr, "hover: rev %ld  step %ld  particles %zu  %.1f ms/step  ETA %.0f s\n",
-                     s.step_index() / rs.steps_per_revolution, s.step_index(),
-                     s.wake().field().size(), 1e3 * el / s.step_index(),
+                     s.step_index() / rs.steps_per_revolution, s.step_index(), particles,
+                     1e3 * el / s.step_index(),
                      el / s.step_index() * (revs * rs.steps_per_revolution - s.step_index()));
       }
     };
-    auto on_rev = [&](const analysis::revolution_summary& r) {
+    ro.on_revolution = [&](const trim_revolution& t) {
+      const auto& r = t.summary;
       if (out)
         out->write_row({std::to_string(r.revolution), io::field(r.ct, 7), io::field(r.cq, 7),
                         io::field(r.ct_over_sigma, 7), io::field(r.figure_of_merit, 6),
-                        io::field(rad_to_deg(r.collective), 6),
-                        std::to_string(solver.wake().field().size())});
+                        io::field(rad_to_deg(r.collective), 6), std::to_string(particles)});
     };
-    if constexpr (hinge_equilibrium_model<blade::rigid_hinged>) quasi_static_start(solver, to);
-    const auto res = run_to_periodic(solver, to, on_rev, on_step);
-    const auto& last = res.last;
+    const auto res = run_rotor_case(k, ro);
+    const auto& last = res.trim.last;
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-    const double sigma = geometry::solidity(solver.blade().planform(), harris::blades);
+    const auto& planform = k.blade.planform();
+    const double sigma = geometry::solidity(planform, harris::blades);
     const double lambda_h = std::sqrt(last.ct / 2);
     std::printf(
         "Harris rotor in hover (advance:1), free vortex particle wake: %d revolutions, %.0f "
         "deg per step, %d particles per step, %zu particles, %.0f s\n",
-        res.revolutions, deg_per_step, wp.particles_per_step, solver.wake().field().size(), wall);
+        res.trim.revolutions, deg_per_step, wp.particles_per_step, particles, wall);
     std::printf("%-26s %10s %10s %10s %8s %10s\n", "", "CT", "CQ=CP", "CT/sigma", "FM", "theta75");
     std::printf("%-26s %10.6f %10.7f %10.5f %8.4f %10.3f\n", "free wake", last.ct, last.cq,
                 last.ct_over_sigma, last.figure_of_merit, rad_to_deg(last.collective));
     std::printf("%-26s %10.6f %10.7f %10.5f %8.4f %10.3f\n", "uniform inflow (momentum)",
-                fr.trim.last.ct, fr.trim.last.cq, fr.trim.last.ct_over_sigma,
-                fr.trim.last.figure_of_merit, fr.theta75_deg);
+                fr.last().ct, fr.last().cq, fr.last().ct_over_sigma, fr.last().figure_of_merit,
+                fr.theta75_deg);
     std::printf(
         "momentum theory at the free wake's CT: lambda_h = sqrt(CT/2) = %.5f, ideal "
         "induced CP = CT^1.5/sqrt2 = %.7f (sigma %.4f)\n",
@@ -143,8 +159,8 @@ int main(int argc, char** argv) {
     // radial inflow: free wake, BEMT at the free wake's collective (with and without tip loss),
     // and the frozen uniform inflow
     const auto lam = avg.mean();
-    const auto& st = solver.blade().stations();
-    const double theta0 = solver.control().theta0(solver.blade().planform());
+    const auto st = planform.make_stations();
+    const double theta0 = res.trim.control.theta0(planform);
     const double mean_vpm = hover::area_mean(st, lam, harris::radius);
     std::printf(
         "\nradial inflow lambda_i (free wake: mean over the last revolution and the blades)\n");
@@ -161,7 +177,7 @@ int main(int argc, char** argv) {
                                    false, harris::omega * harris::radius / harris::speed_of_sound);
       bemt_f[i] = hover::bemt_inflow(foil, harris::blades, st[i].chord / harris::radius, x, pitch,
                                      true, harris::omega * harris::radius / harris::speed_of_sound);
-      const double uni = frozen.wake().lambda_0();
+      const double uni = wake::momentum_inflow(fr.last().ct, 0, 0);  // uniform: momentum
       std::printf("%7.3f %10.5f %10.5f %12.5f %10.5f\n", x, lam[i], bemt[i], bemt_f[i], uni);
       if (iw)
         iw->write_row({io::field(x, 6), io::field(lam[i], 7), io::field(bemt[i], 7),
@@ -174,7 +190,6 @@ int main(int argc, char** argv) {
         hover::area_mean(st, bemt_f, harris::radius), lambda_h);
 
     // tip vortex of blade 1 against Landgrebe
-    const auto tip = solver.wake().tip_vortex(0);
     std::optional<io::csv_writer> vw;
     if (!vortex_csv.empty())
       vw.emplace(vortex_csv, std::vector<std::string>{"wake_age_deg", "r_over_r", "z_over_r",
@@ -204,10 +219,6 @@ int main(int argc, char** argv) {
           "RMS difference from Landgrebe over the first two revolutions of wake age: r/R "
           "%.4f, z/R %.4f\n",
           std::sqrt(err_r / nerr), std::sqrt(err_z / nerr));
-    if (!vtk.empty()) {
-      io::vtk_series series(vtk, "hover");
-      io::write_wake_vtk(series, solver.time(), solver.snapshot(), solver.wake().field());
-    }
     return 0;
   } catch (const CLI::Error& e) {
     return app.exit(e);

@@ -8,9 +8,11 @@
 #include <string>
 #include <vector>
 
+#include <filesystem>
+
+#include "azimuth/case/run.hpp"
 #include "azimuth/io/csv.hpp"
 #include "azimuth/io/rotor_case_reader.hpp"
-#include "azimuth/solver/rotor_case.hpp"
 #include "azimuth_examples/data_dir.hpp"
 
 using namespace azimuth;
@@ -39,6 +41,7 @@ const std::vector<std::string> csv_columns{"revolution",
 
 std::vector<std::string> csv_row(const trim_revolution& r) {
   const auto& s = r.summary;
+  const auto flap = s.flap();
   return {std::to_string(s.revolution),
           io::field(s.ct, 9),
           io::field(s.cq, 9),
@@ -48,9 +51,9 @@ std::vector<std::string> csv_row(const trim_revolution& r) {
           io::field(rad_to_deg(r.control.collective), 8),
           io::field(rad_to_deg(r.control.a1_cyclic), 8),
           io::field(rad_to_deg(r.control.b1_cyclic), 8),
-          io::field(rad_to_deg(s.flap.beta0), 8),
-          io::field(rad_to_deg(s.flap.a1), 8),
-          io::field(rad_to_deg(s.flap.b1), 8),
+          io::field(rad_to_deg(flap.beta0), 8),
+          io::field(rad_to_deg(flap.a1), 8),
+          io::field(rad_to_deg(flap.b1), 8),
           io::field(s.hub_force.x(), 8),
           io::field(s.hub_force.y(), 8),
           io::field(s.hub_force.z(), 8),
@@ -58,6 +61,22 @@ std::vector<std::string> csv_row(const trim_revolution& r) {
           io::field(s.hub_moment.y(), 8),
           io::field(s.hub_moment.z(), 8),
           r.converged ? "1" : "0"};
+}
+
+// Refuses an output file that is one of the inputs (`rotor CASE.toml --csv CASE.toml` would
+// overwrite the case): file_error naming the option.
+void require_output_not_input(const std::string& output, const std::string& option,
+                              const std::vector<std::string>& inputs) {
+  if (output.empty()) return;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (const auto& in : inputs) {
+    if (in.empty()) continue;
+    const bool same = fs::exists(output, ec) && fs::exists(in, ec) && fs::equivalent(output, in, ec);
+    if (same || fs::weakly_canonical(output, ec) == fs::weakly_canonical(in, ec))
+      throw parameter_error(option, "'" + output + "' is an input of this run (" + in +
+                                        "): writing it would overwrite it");
+  }
 }
 
 // --progress: one line per revolution on stderr with the step, time per step and an ETA bound
@@ -78,12 +97,12 @@ class progress_line {
     const double eta = per * spr_ * std::max(0, max_ - in_solve_);
     std::string phase = r.iteration == 0 ? "initial" : "iteration " + std::to_string(r.iteration);
     if (r.jacobian_column > 0) phase += ", Jacobian column " + std::to_string(r.jacobian_column);
+    const auto f = r.summary.flap();
     std::fprintf(stderr,
                  "rev %4d  step %7ld  solve %d (%s)  %.3f ms/step  ETA <= %.1f s (this solve)  "
                  "CT/sigma %.5f  beta0 %.3f a1 %.3f b1 %.3f deg%s\n",
                  r.summary.revolution, steps, r.solve, phase.c_str(), 1e3 * per, eta,
-                 r.summary.ct_over_sigma, rad_to_deg(r.summary.flap.beta0),
-                 rad_to_deg(r.summary.flap.a1), rad_to_deg(r.summary.flap.b1),
+                 r.summary.ct_over_sigma, rad_to_deg(f.beta0), rad_to_deg(f.a1), rad_to_deg(f.b1),
                  r.periodic ? "  periodic" : "");
   }
 
@@ -97,7 +116,7 @@ class progress_line {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string case_file, csv, data = azimuth_examples::default_data_dir();
+  std::string case_file, csv, restart_to, restart_from, data = azimuth_examples::default_data_dir();
   std::vector<std::string> sets;
   bool progress = false;
   CLI::App app{
@@ -112,6 +131,13 @@ int main(int argc, char** argv) {
   app.add_option("--csv", csv,
                  "one row per revolution: revolution, ct, cq, cp, ct_over_sigma, "
                  "figure_of_merit, controls, flapping [deg], hub loads (H) [N, N m], converged");
+  app.add_option("--restart", restart_to,
+                 "write the whole state (blades, wake, trim, time) to FILE at the end, to resume "
+                 "from with --from");
+  app.add_option("--from", restart_from,
+                 "start from the state of a restart file written by --restart of the same case "
+                 "(time and revolution count continue; numerics.max_revolutions counts this "
+                 "run's own revolutions)");
   app.add_flag("--progress", progress,
                "one line per revolution on stderr (step, time per step, ETA)");
   app.add_option("--data", data,
@@ -124,14 +150,18 @@ int main(int argc, char** argv) {
     opt.overrides = sets;
     if (!data.empty()) opt.data_dirs.emplace_back(data);
     const rotor_case c = io::read_rotor_case(case_file, opt);
+    require_output_not_input(csv, "--csv", {case_file, restart_from});
+    require_output_not_input(restart_to, "--restart", {case_file, csv});
 
     for (const auto& n : c.notes) std::fprintf(stderr, "rotor: note: %s\n", n.c_str());
     const int spr = c.settings.steps_per_revolution;
     std::printf("rotor: %s (%s)\n", c.title.c_str(), c.source.c_str());
     std::printf("  data directory: %s\n", data.empty() ? "(none)" : data.c_str());
-    std::printf("  %d blades, R = %g m, wake %s, trim %s, %d steps/rev\n", c.blades,
-                c.blade.planform.radius, std::string(info(c.wake.kind).name).c_str(),
-                std::string(to_string(c.trim.target)).c_str(), spr);
+    std::printf("  %d blades (%s), R = %g m, wake %s, trim %s, %d steps/rev%s\n", c.blades,
+                std::string(to_string(c.blade.kind())).c_str(), c.blade.planform().radius,
+                std::string(info(c.wake.kind).name).c_str(),
+                std::string(to_string(c.trim.target)).c_str(), spr,
+                restart_from.empty() ? "" : (", from " + restart_from).c_str());
     std::fflush(stdout);
 
     // the CSV is opened only once the case is known to be valid
@@ -139,10 +169,14 @@ int main(int argc, char** argv) {
     if (!csv.empty()) out.emplace(csv, csv_columns);
     progress_line line(spr, c.trim.periodic.max_revolutions);
     const auto t0 = std::chrono::steady_clock::now();
-    const auto res = run_rotor_case(c, [&](const trim_revolution& r) {
+    run_options ro;
+    ro.on_revolution = [&](const trim_revolution& r) {
       if (out) out->write_row(csv_row(r));
       if (progress) line(r);
-    });
+    };
+    ro.restart_from = restart_from;
+    ro.restart_to = restart_to;
+    const auto res = run_rotor_case(c, ro);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -162,10 +196,14 @@ int main(int argc, char** argv) {
                 s.hub_moment.y(), s.hub_moment.z(), s.cp);
     std::printf("  periodic %s, trimmed %s\n", tr.periodic ? "yes" : "no",
                 tr.trimmed ? "yes" : "no");
+    for (const auto& f : res.failed_checks)
+      std::printf("  NOT a valid result: %s\n", f.what.c_str());
+    if (!restart_to.empty()) std::printf("  state written to %s\n", restart_to.c_str());
+    const auto f = s.flap();
     std::printf("CT %.6g CQ %.6g CT/sigma %.6g FM %.4f beta0 %.4f a1 %.4f b1 %.4f converged %s\n",
-                s.ct, s.cq, s.ct_over_sigma, s.figure_of_merit, rad_to_deg(s.flap.beta0),
-                rad_to_deg(s.flap.a1), rad_to_deg(s.flap.b1), tr.converged ? "yes" : "no");
-    return tr.converged ? 0 : 3;
+                s.ct, s.cq, s.ct_over_sigma, s.figure_of_merit, rad_to_deg(f.beta0),
+                rad_to_deg(f.a1), rad_to_deg(f.b1), res.converged ? "yes" : "no");
+    return res.converged ? 0 : 3;
   } catch (const azimuth::error& e) {
     std::fprintf(stderr, "rotor: error: %s\n", e.what());
     return 1;

@@ -1,24 +1,24 @@
-// The Harris (1972) CH-47C model rotor: blade, hub, test conditions, running a test point, and
-// the comparison with the measurements (shared by examples/harris, the tests and bench/).
+// The Harris (1972) CH-47C model rotor: blade, hub, test conditions, the rotor case of a test
+// point, running it, and the comparison with the measurements (shared by examples/harris, the
+// tests and bench/).
 #pragma once
 
 #include <chrono>
 #include <cmath>
+#include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "azimuth/airfoil/radial.hpp"
 #include "azimuth/airfoil/table.hpp"
 #include "azimuth/blade/elastic_blade.hpp"
 #include "azimuth/blade/rigid_hinged.hpp"
+#include "azimuth/case/rotor_case.hpp"
+#include "azimuth/case/run.hpp"
 #include "azimuth/control/controls.hpp"
-#include "azimuth/control/trim.hpp"
-#include "azimuth/integrate/generalized_alpha.hpp"
-#include "azimuth/integrate/odeint.hpp"
 #include "azimuth/io/csv.hpp"
-#include "azimuth/solver/rotor_solver.hpp"
-#include "azimuth/wake/free_wake.hpp"
-#include "azimuth/wake/frozen.hpp"
 
 namespace harris {
 
@@ -125,16 +125,18 @@ inline blade::elastic_blade_params elastic_blade_params(double stiffness_scale =
   const double det = a11 * a22 - a12 * a21;
   const double m0 = (weight_moment * a22 - a12 * flap_inertia) / det;
   const double m1 = (a11 * flap_inertia - a21 * weight_moment) / det;
-  p.mass_per_length = geometry::radial_function::linear(hinge_offset, m0, radius, m0 + m1 * u);
-  p.section.ei_flap = 30;
-  p.section.ei_lag = 300;
-  p.section.gj = 20;
-  p.section.ea = 5e6;
-  p.section.ga = 5e6;
+  auto& sc = p.section;
+  sc.mass_per_length = geometry::radial_function::linear(hinge_offset, m0, radius, m0 + m1 * u);
+  sc.ei2 = 30;
+  sc.ei3 = 300;
+  sc.gj = 20;
+  sc.ea = 5e6;
+  sc.ga2 = 5e6;
+  sc.ga3 = 5e6;
   const double i13 = mass_per_length * chord * chord / 12;
-  p.section.inertia = vec3(i13, 1e-6, i13);
+  sc.inertia = {i13, 1e-6, i13};
   p.stiffness_scale = stiffness_scale;
-  p.lag_damper = rigid.lag.damper;
+  p.lag.damper = rigid.lag.damper;
   p.omega = omega;
   p.gravity = rigid.gravity;
   return p;
@@ -162,143 +164,141 @@ inline controls controls_of(const test_case& c) {
   return k;
 }
 
-/// Numerical settings of a Harris run (docs/validation_harris.md).
+/// How a Harris test point is flown: the blade and wake models and their numerics
+/// (docs/validation_harris.md, docs/free_wake.md, docs/elastic_blade.md). The defaults are the
+/// harris driver's.
 struct run_settings {
   int stations = 24;              ///< aerodynamic strips per blade
-  int steps_per_revolution = 36;  ///< RK4 steps per revolution
+  int steps_per_revolution = 36;  ///< time steps per revolution
+  bool trim = true;               ///< collective trimmed to the measured CT/sigma
+  int max_revolutions = 80;       ///< of the periodic solve
+  /// Periodicity tolerance on the harmonics [rad]; empty: 0.002 deg (frozen), 0.02 deg (vpm).
+  std::optional<double> harmonic_tolerance;
+  bool progress = false;  ///< run_to_periodic's line per revolution on stderr
+  // blade
+  blade_kind blade = blade_kind::rigid;
+  double stiffness_scale = 1;  ///< beam: factor on every assumed stiffness
+  int elements = 16;           ///< beam elements per blade
+  // wake
+  wake_kind wake = wake_kind::drees;
   bool tip_loss = false;          ///< Prandtl tip loss on the frozen inflow
   double relaxation_revs = 0.25;  ///< lag of the momentum inflow toward the thrust [rev]
-  /// Free wake: the air density ramps from 0 to its value over this many revolutions (the seed's
-  /// smooth start; 0: impulsive start).
+  /// Free wake: the particle wake's parameters (removal distance in radii below) ...
+  wake::vortex_particles_params particles = default_particles();
+  double removal_radii = 3;         ///< particles farther than this many R are removed (0: never)
+  double inboard_cutoff_radii = 0;  ///< no shedding inboard of this fraction of R ...
+  double inboard_cutoff_revs = 0;   ///< ... during the first this many revolutions
+  bool double_precision = false;    ///< particles in double (default float)
+  bool tree = false;                ///< the treecode (default: the direct SIMD sum)
+  /// The air density ramps from 0 to its value over this many revolutions (the seed's smooth
+  /// start; 0: impulsive start).
   double density_ramp_revs = 0;
+  /// Periodicity on the means of windows of this many revolutions; 0: 5 in hover with the free
+  /// wake (it never repeats exactly there), else 1.
+  int averaging_revolutions = 0;
+
+  /// The free wake's defaults of the Harris runs: two particles per node and step.
+  static wake::vortex_particles_params default_particles() {
+    wake::vortex_particles_params p;
+    p.particles_per_step = 2;
+    return p;
+  }
 };
 
-/// The solver of one test point: rigid hinged blades, wake::frozen<Law>, the .cld table, RK4.
-template <class Law>
-auto make_solver(const test_case& c, const airfoil::table& foil, const run_settings& rs = {}) {
-  wake::frozen_params wp;
-  wp.relaxation_revs = rs.relaxation_revs;
-  wp.tip_loss = rs.tip_loss;
-  solver_settings ss;
-  ss.steps_per_revolution = rs.steps_per_revolution;
-  return rotor_solver(blade::rigid_hinged(blade_params(rs.stations)), wake::frozen<Law>(wp), foil,
-                      integrate::rk4{}, blades, controls_of(c), flight(c), ss);
-}
-
-/// The solver of one test point with elastic hinged blades (elastic_blade_params),
-/// wake::frozen<Law>, the .cld table and the beam's generalized-alpha scheme
-/// (integrate::generalized_alpha) at rs.steps_per_revolution.
-template <class Law>
-auto make_beam_solver(const test_case& c, const airfoil::table& foil, const run_settings& rs,
-                      double stiffness_scale = 1, int elements = 16) {
-  wake::frozen_params wp;
-  wp.relaxation_revs = rs.relaxation_revs;
-  wp.tip_loss = rs.tip_loss;
-  solver_settings ss;
-  ss.steps_per_revolution = rs.steps_per_revolution;
-  return rotor_solver(
-      blade::elastic_blade(elastic_blade_params(stiffness_scale, rs.stations, elements)),
-      wake::frozen<Law>(wp), foil, integrate::generalized_alpha{}, blades, controls_of(c),
-      flight(c), ss);
-}
-
-/// Solver settings of a free-wake run: rs.steps_per_revolution, no start-up passes (the wake
-/// starts empty: nothing to converge at t = 0).
-inline solver_settings vpm_settings(const run_settings& rs) {
-  solver_settings ss;
-  ss.steps_per_revolution = rs.steps_per_revolution;
-  ss.initial_passes = 0;
-  return ss;
-}
-
-/// Flight condition of a free-wake run: the test point's, with the density ramped from 0 over
-/// rs.density_ramp_revs revolutions.
-inline flight_condition vpm_flight(const test_case& c, const run_settings& rs) {
-  flight_condition f = flight(c);
-  f.density_ramp_time = rs.density_ramp_revs * 2 * pi / omega;
-  return f;
-}
-
-/// The solver of one test point with the free vortex particle wake (Winckelmans-Leonard
-/// kernel, storage S, particle sums by Evaluator: the treecode above its crossover by default):
-/// rigid hinged blades, the .cld table, RK4 at rs.steps_per_revolution.
-template <class S = float, class Evaluator = vpm::tree_evaluator>
-auto make_vpm_solver(const test_case& c, const airfoil::table& foil, const run_settings& rs,
-                     const wake::vortex_particles_params& wp, Evaluator ev = {}) {
-  return rotor_solver(blade::rigid_hinged(blade_params(rs.stations)),
-                      wake::vortex_particles<vpm::winckelmans_leonard, S, Evaluator>(wp, ev), foil,
-                      integrate::rk4{}, blades, controls_of(c), vpm_flight(c, rs),
-                      vpm_settings(rs));
-}
-
-/// The solver of one test point with elastic hinged blades (elastic_blade_params, the beam's
-/// generalized-alpha scheme) and the free vortex particle wake (as make_vpm_solver: the
-/// Winckelmans-Leonard kernel, storage S, Evaluator), the .cld table, rs.steps_per_revolution.
-/// The beam's loads are evaluated at every Newton iterate of each blade with the other blades at
-/// their last poses (docs/elastic_blade.md, coupling of the blades). Those loads carry the
-/// residual of the circulation solve (up to its tolerance 1e-6, and more where it stops
-/// unconverged at the kinks of the table), which differs from iterate to iterate and stalls the
-/// beam's Newton iteration at scaled increments of 1e-7 to 1e-6 (its default tolerance is 1e-9):
-/// the beam's Newton tolerance is 1e-5 here (1e-5 of the beam's length in displacement, 1e-5
-/// rad in rotation, below 0.001 deg).
-template <class S = float, class Evaluator = vpm::tree_evaluator>
-auto make_beam_vpm_solver(const test_case& c, const airfoil::table& foil, const run_settings& rs,
-                          const wake::vortex_particles_params& wp, double stiffness_scale = 1,
-                          int elements = 16, Evaluator ev = {}) {
-  integrate::generalized_alpha ga;
-  ga.tolerance = 1e-5;
-  return rotor_solver(
-      blade::elastic_blade(elastic_blade_params(stiffness_scale, rs.stations, elements)),
-      wake::vortex_particles<vpm::winckelmans_leonard, S, Evaluator>(wp, ev), foil, ga, blades,
-      controls_of(c), vpm_flight(c, rs), vpm_settings(rs));
-}
-
-/// Trim options of a test point: collective trimmed to the measured CT/sigma (converted from
-/// Harris's solidity to the planform's) when `trim`, else flown at the measured collective.
-inline trim_options trim_for(const test_case& c, const geometry::planform& p, bool trim) {
-  trim_options to;
-  if (trim) to.target_ct_over_sigma = c.ct_over_sigma * solidity / geometry::solidity(p, blades);
-  to.lift_slope = lift_slope;
-  return to;
+/// The rotor case of one test point (one rotor case per test point, then the one runner,
+/// run_rotor_case): Harris's blade (rigid, or elastic on the Hodges beam), hub, airfoil table
+/// and operating point, the measured collective and cyclic as the first guess, the collective
+/// trimmed to the measured thrust by the march method (Harris's lift slope 5.73 for the Newton
+/// slope), the wake and numerics of `rs`.
+inline rotor_case make_case(const test_case& c, const airfoil::table& foil,
+                            const run_settings& rs = {}) {
+  rotor_case k;
+  k.title = "Harris (1972) " + c.sweep + ":" + std::to_string(c.index);
+  k.blades = blades;
+  if (rs.blade == blade_kind::rigid) {
+    k.blade.params = blade_params(rs.stations);
+  } else {
+    k.blade.params = elastic_blade_params(rs.stiffness_scale, rs.stations, rs.elements);
+    // the circulation solve's residual stalls the beam's Newton iteration at scaled increments
+    // of 1e-7 to 1e-6 with the free wake (docs/elastic_blade.md): 1e-5 there, below 0.001 deg
+    if (rs.wake == wake_kind::vpm) k.blade.beam_integrator.tolerance = 1e-5;
+  }
+  k.airfoil = airfoil::radial_distribution<>(airfoil::any_airfoil(foil));
+  k.control = controls_of(c);
+  k.flight = flight(c);
+  k.settings.steps_per_revolution = rs.steps_per_revolution;
+  k.wake.kind = rs.wake;
+  const bool free_wake = rs.wake == wake_kind::vpm;
+  if (!free_wake) {
+    k.wake.frozen.relaxation_revs = rs.relaxation_revs;
+    k.wake.frozen.tip_loss = rs.tip_loss;
+  } else {
+    auto& wp = k.wake.particles;
+    wp = rs.particles;
+    wp.removal_distance = rs.removal_radii * radius;
+    wp.inboard_cutoff_radius = rs.inboard_cutoff_radii * radius;
+    wp.inboard_cutoff_steps = std::lround(rs.inboard_cutoff_revs * rs.steps_per_revolution);
+    k.wake.double_precision = rs.double_precision;
+    if (!rs.tree) k.wake.evaluator.crossover = vpm::tree_evaluator::never_tree;
+    k.flight.density_ramp_time = rs.density_ramp_revs * 2 * pi / omega;
+  }
+  // the collective trimmed once per revolution (window) to Harris's CT/sigma converted from his
+  // solidity to the planform's
+  k.method = trim_method::march;
+  k.trim.target = rs.trim ? trim_target::thrust : trim_target::none;
+  if (rs.trim)
+    k.trim.ct_over_sigma =
+        c.ct_over_sigma * solidity / geometry::solidity(k.blade.planform(), blades);
+  k.lift_slope = lift_slope;
+  auto& p = k.trim.periodic;
+  p.max_revolutions = rs.max_revolutions;
+  p.progress = rs.progress;
+  p.harmonic_tolerance =
+      rs.harmonic_tolerance ? *rs.harmonic_tolerance : deg_to_rad(free_wake ? 0.02 : 0.002);
+  if (free_wake) p.load_tolerance = 2e-4;
+  // hover: the free wake below the disc never repeats exactly (docs/free_wake.md, All 17 points)
+  p.averaging_revolutions = rs.averaging_revolutions > 0 ? rs.averaging_revolutions
+                            : free_wake && c.mu < 0.01 ? 5
+                                                       : 1;
+  return k;
 }
 
 /// What one test point gives.
 struct point_result {
   test_case c;
-  trim_result trim;
+  rotor_case_result run;             ///< the runner's result
   double theta75_deg = 0;            ///< collective flown at the end [deg]
   double ct_over_sigma = 0;          ///< with Harris's solidity
-  double ct_over_sigma_scatter = 0;  ///< its standard deviation over trim.averaged_revolutions
+  double ct_over_sigma_scatter = 0;  ///< its standard deviation over the averaged revolutions
   std::vector<std::pair<double, double>> history;  ///< blade 1 (psi, beta) [deg], one more rev
   double seconds = 0;                              ///< wall time of the point [s]
-  std::size_t particles = 0;                       ///< free wake: particles at the end
-  long steps = 0;                                  ///< time steps run
+
+  /// The trimmed, periodic revolution (or window means).
+  const analysis::revolution_summary& last() const noexcept { return run.trim.last; }
+  /// Harris's flapping of that revolution [rad].
+  analysis::flapping flap() const { return run.trim.last.flap(); }
 };
 
-/// Runs a test point on a composed solver: quasi-static start where the blade model has one,
-/// run_to_periodic with `to` (on_step after each step), then one more revolution recording blade
-/// 1's flap angle (observable 0) against azimuth.
-template <class Solver, class OnStep = no_observer>
-point_result run_point(Solver& solver, const test_case& c, const trim_options& to,
-                       OnStep&& on_step = {}) {
+/// Runs a test point's case (run_rotor_case, one more revolution recording blade 1's flap angle
+/// against azimuth); `on_step` sees every step (a time history, VTK, progress).
+inline point_result run_point(const rotor_case& k, const test_case& c,
+                              std::function<void(const rotor_view&)> on_step = {}) {
   const auto t0 = std::chrono::steady_clock::now();
-  const double sigma = geometry::solidity(solver.blade().planform(), blades);
-  if constexpr (hinge_equilibrium_model<typename Solver::blade_type>)
-    quasi_static_start(solver, to);
   point_result r;
   r.c = c;
-  r.trim = run_to_periodic(solver, to, no_observer{}, on_step);
-  r.theta75_deg = rad_to_deg(r.trim.last.collective);
-  r.ct_over_sigma = r.trim.last.ct_over_sigma * sigma / solidity;
-  r.ct_over_sigma_scatter = r.trim.scatter.ct_over_sigma * sigma / solidity;
-  const int n = solver.settings().steps_per_revolution;
-  for (int i = 0; i < n; ++i) {
-    solver.step();
-    on_step(std::as_const(solver));
-    r.history.emplace_back(rad_to_deg(solver.blade_azimuth(0)), rad_to_deg(solver.observe(0)[0]));
-  }
+  run_options o;
+  o.extra_revolutions = 1;
+  o.on_step = [&](const rotor_view& v) {
+    if (on_step) on_step(v);
+    if (v.after_trim())
+      r.history.emplace_back(rad_to_deg(v.blade_azimuth(0)), rad_to_deg(v.observe(0)[0]));
+  };
+  r.run = run_rotor_case(k, o);
+  const double sigma = r.run.solidity;
+  r.theta75_deg = rad_to_deg(r.run.trim.last.collective);
+  r.ct_over_sigma = r.run.trim.last.ct_over_sigma * sigma / solidity;
+  r.ct_over_sigma_scatter = r.run.scatter.ct_over_sigma * sigma / solidity;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.steps = solver.step_index();
   return r;
 }
 
@@ -312,7 +312,7 @@ struct rms_errors {
 /// One row of the collective-sweep comparison: model, Harris (measured), SMARTROTOR (thesis).
 struct comparison_row {
   double theta75_deg = 0;
-  analysis::harmonics model, harris, smartrotor;  ///< [deg]
+  analysis::flapping model, harris, smartrotor;  ///< [deg]
 };
 
 /// The collective sweep against Harris's measurements and the thesis's SMARTROTOR results
@@ -328,11 +328,11 @@ inline collective_comparison compare_collective(const std::vector<point_result>&
   const auto meas = io::read_csv(data_dir + "/harris_collective_sweep.csv");
   const auto smart = io::read_csv(data_dir + "/smartrotor_results_collective.csv");
   auto row_of = [](const io::csv_table& t, std::size_t i) {
-    return analysis::harmonics{t.number(i, "beta0_deg"), t.number(i, "a1_deg"),
-                               t.number(i, "b1_deg")};
+    return analysis::flapping{t.number(i, "beta0_deg"), t.number(i, "a1_deg"),
+                              t.number(i, "b1_deg")};
   };
   collective_comparison out;
-  auto add = [](rms_errors& e, const analysis::harmonics& m, const analysis::harmonics& h) {
+  auto add = [](rms_errors& e, const analysis::flapping& m, const analysis::flapping& h) {
     e.beta0 += sq(m.beta0 - h.beta0);
     e.a1 += sq(m.a1 - h.a1);
     e.b1 += sq(m.b1 - h.b1);
@@ -344,7 +344,7 @@ inline collective_comparison compare_collective(const std::vector<point_result>&
     if (i >= meas.rows.size() || i >= smart.rows.size()) continue;
     comparison_row row;
     row.theta75_deg = r.theta75_deg;
-    const auto& f = r.trim.last.flap;
+    const auto f = r.flap();
     row.model = {rad_to_deg(f.beta0), rad_to_deg(f.a1), rad_to_deg(f.b1)};
     row.harris = row_of(meas, i);
     row.smartrotor = row_of(smart, i);

@@ -101,7 +101,7 @@ inline wing_sample coefficients(const wing_case& w, const rotor_snapshot& s) {
 }
 
 /// Runs an impulsively started wing for w.chords mean chords with the free wake; on_step(sample,
-/// wake, snapshot) after every step. Returns the last sample.
+/// wake state, snapshot) after every step. Returns the last sample.
 template <class Kernel = vpm::winckelmans_leonard, class S = float, class OnStep>
 wing_sample run_wing(const wing_case& w, OnStep&& on_step) {
   w.validate();
@@ -114,8 +114,10 @@ wing_sample run_wing(const wing_case& w, OnStep&& on_step) {
   snap.blades.resize(1);
   snap.blades[0].poses = wing_poses(w);
   snap.blades[0].loads.assign(snap.blades[0].poses.size(), section_load{});
-  wake::vortex_particles<Kernel, S> wake(w.wake);
-  wake.initialize(snap);
+  const wake::vortex_particles<Kernel, S> wake(w.wake);
+  typename wake::vortex_particles<Kernel, S>::state state;
+  auto wws = wake.make_workspace();
+  wake.initialize(state, wws, snap, [&](const auto&) -> const rotor_snapshot& { return snap; });
   coupling_settings cs;
   cs.iterations = 200;
   cs.tolerance = 1e-9;
@@ -123,21 +125,21 @@ wing_sample run_wing(const wing_case& w, OnStep&& on_step) {
   section_loads_workspace ws;
   const aero::blade_element_options aero{};
   const double sound = 1e9;  // incompressible
-  evaluate_section_loads(wake, snap, foil, sound, aero, cs, rep, ws);
+  evaluate_section_loads(wake, state, wws, snap, foil, sound, aero, cs, rep, ws);
   rotor_snapshot end = snap;
   const double dt = w.time_step();
   wing_sample last;
   for (long n = 0; n < w.steps(); ++n) {
     for (auto& l : end.blades[0].loads) l = section_load{};
     end.time = snap.time + dt;
-    wake.advance(dt, snap, end);
+    wake.advance(state, wws, dt, snap, end);
     snap.time += dt;
-    evaluate_section_loads(wake, snap, foil, sound, aero, cs, rep, ws);
+    evaluate_section_loads(wake, state, wws, snap, foil, sound, aero, cs, rep, ws);
     last = coefficients(w, snap);
     last.step = n + 1;
     last.distance_chords = double(n + 1) / w.steps_per_chord;
-    last.particles = wake.field().size();
-    on_step(last, wake, snap);
+    last.particles = state.field.size();
+    on_step(last, state, snap);
   }
   if (rep.unconverged > 0)
     throw divergence_error("wing: the circulation fixed point did not converge in " +

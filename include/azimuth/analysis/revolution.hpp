@@ -15,21 +15,33 @@
 
 namespace azimuth::analysis {
 
-/// First-harmonic flap (or lag) coefficients [rad], Harris / Gessow-Myers convention:
-/// beta(psi) = beta0 - a1 cos(psi) - b1 sin(psi); the modern ones are beta1c = -a1, beta1s = -b1.
+/// Mean and first harmonics of a periodic quantity x(psi) over a revolution, in its own units:
+/// x(psi) = mean + cos cos(psi) + sin sin(psi) + higher harmonics (psi the blade's azimuth).
 struct harmonics {
-  double beta0 = 0;
-  double a1 = 0;
-  double b1 = 0;
-  double beta1c() const noexcept { return -a1; }
-  double beta1s() const noexcept { return -b1; }
+  double mean = 0;  ///< x0
+  double cos = 0;   ///< x1c, the coefficient of cos(psi)
+  double sin = 0;   ///< x1s, the coefficient of sin(psi)
+};
+
+/// Harris's (Gessow-Myers) view of a flap angle's harmonics [rad]:
+/// beta(psi) = beta0 - a1 cos(psi) - b1 sin(psi), so a1 = -beta1c, b1 = -beta1s (the modern
+/// coefficients of the harmonics, docs/conventions.md).
+struct flapping {
+  double beta0 = 0;  ///< coning [rad]
+  double a1 = 0;     ///< longitudinal flapping [rad], positive tilting the disc aft
+  double b1 = 0;     ///< lateral flapping [rad], positive tilting the disc toward psi = 90 deg
+  double beta1c() const noexcept { return -a1; }  ///< modern cosine coefficient [rad]
+  double beta1s() const noexcept { return -b1; }  ///< modern sine coefficient [rad]
+  /// The view of a flap angle's harmonics.
+  static flapping of(const harmonics& h) noexcept { return {h.mean, -h.cos, -h.sin}; }
 };
 
 /// Harmonics of one observable of the blade model over a revolution (all blades).
 struct observable_summary {
   std::string name;   ///< observable_info::name
   bool angle = true;  ///< an angle [rad] (else a fraction of R)
-  harmonics h;        ///< x0 - x1c' cos psi - x1s' sin psi, Harris's sign convention
+  observable_role role = observable_role::other;  ///< observable_info::role
+  harmonics h;        ///< mean and first harmonics against each blade's azimuth
   double min = 0;     ///< extreme of blade 1 over the revolution
   double max = 0;     ///< extreme of blade 1 over the revolution
 };
@@ -40,9 +52,6 @@ struct revolution_summary {
   double time = 0;     ///< time at the end of the revolution [s]
   /// Every observable the blade model reports (Blade::observables), in its order.
   std::vector<observable_summary> observables;
-  harmonics flap;  ///< the observable named "flap" (root flap angle) [rad]; zero if none
-  harmonics lag;   ///< the observable named "lag" (root lag angle) [rad]; zero if none
-  double flap_min = 0, flap_max = 0;  ///< extremes of blade 1's flap angle [rad]
   double thrust = 0;                  ///< mean rotor thrust along +z_H [N]
   double torque = 0;                  ///< mean aerodynamic torque [N m]
   vec3 hub_force = vec3::Zero();      ///< mean aerodynamic force on the hub, frame H [N]
@@ -62,7 +71,59 @@ struct revolution_summary {
       if (o.name == name) return &o;
     return nullptr;
   }
+  /// The first observable of that role, or nullptr.
+  const observable_summary* find(observable_role role) const {
+    for (const auto& o : observables)
+      if (o.role == role) return &o;
+    return nullptr;
+  }
+  /// Harris's view of the flap angle (the observable of role `flapping`) [rad]; zero when the
+  /// blade model reports none.
+  analysis::flapping flap() const {
+    const auto* o = find(observable_role::flapping);
+    return o ? flapping::of(o->h) : analysis::flapping{};
+  }
+  /// Harris's view of the lead-lag angle (role `lead_lag`) [rad]; zero when there is none.
+  analysis::flapping lag() const {
+    const auto* o = find(observable_role::lead_lag);
+    return o ? flapping::of(o->h) : analysis::flapping{};
+  }
 };
+
+/// Saves or restores harmonics (core/archive.hpp).
+template <class Ar>
+void serialize(Ar& ar, harmonics& h) {
+  ar("mean", h.mean);
+  ar("cos", h.cos);
+  ar("sin", h.sin);
+}
+/// Saves or restores an observable's summary (core/archive.hpp).
+template <class Ar>
+void serialize(Ar& ar, observable_summary& o) {
+  ar("name", o.name);
+  ar("angle", o.angle);
+  ar("role", o.role);
+  ar("h", o.h);
+  ar("min", o.min);
+  ar("max", o.max);
+}
+/// Saves or restores a revolution summary (core/archive.hpp).
+template <class Ar>
+void serialize(Ar& ar, revolution_summary& r) {
+  ar("revolution", r.revolution);
+  ar("time", r.time);
+  ar("observables", r.observables);
+  ar("thrust", r.thrust);
+  ar("torque", r.torque);
+  ar("hub_force", r.hub_force);
+  ar("hub_moment", r.hub_moment);
+  ar("ct", r.ct);
+  ar("cq", r.cq);
+  ar("cp", r.cp);
+  ar("ct_over_sigma", r.ct_over_sigma);
+  ar("figure_of_merit", r.figure_of_merit);
+  ar("collective", r.collective);
+}
 
 /// Thrust coefficient CT = T / (rho pi R^2 (Omega R)^2) for thrust T [N], density rho [kg/m^3],
 /// rotor speed omega [rad/s] and radius R [m] (rotorcraft convention).
@@ -128,17 +189,12 @@ class revolution_accumulator {
       observable_summary o;
       o.name = info_[i].name;
       o.angle = info_[i].angle;
-      o.h = {sum_[i][0] / m, -2 * sum_[i][1] / m, -2 * sum_[i][2] / m};
+      o.role = info_[i].role;
+      o.h = {sum_[i][0] / m, 2 * sum_[i][1] / m, 2 * sum_[i][2] / m};
       o.min = min_[i];
       o.max = max_[i];
       r.observables.push_back(o);
     }
-    if (const auto* f = r.find("flap")) {
-      r.flap = f->h;
-      r.flap_min = f->min;
-      r.flap_max = f->max;
-    }
-    if (const auto* l = r.find("lag")) r.lag = l->h;
     r.thrust = thrust_ / count_;
     r.torque = torque_ / count_;
     r.hub_force = force_ / count_;
@@ -175,9 +231,9 @@ class revolution_accumulator {
   vec3 force_ = vec3::Zero(), moment_ = vec3::Zero();
 };
 
-/// Largest change [rad] of the flap harmonics between two revolutions.
+/// Largest change of the mean and first harmonics between two revolutions (their units).
 inline double harmonic_change(const harmonics& a, const harmonics& b) {
-  return std::max({std::abs(a.beta0 - b.beta0), std::abs(a.a1 - b.a1), std::abs(a.b1 - b.b1)});
+  return std::max({std::abs(a.mean - b.mean), std::abs(a.cos - b.cos), std::abs(a.sin - b.sin)});
 }
 
 /// Largest change of any observable's harmonics between two revolutions of the same blade model
@@ -209,14 +265,13 @@ namespace detail {
 template <class R, class F>
 void for_each_summary_field(R& r, F&& f) {
   for (auto& o : r.observables) {
-    f(o.h.beta0);
-    f(o.h.a1);
-    f(o.h.b1);
+    f(o.h.mean);
+    f(o.h.cos);
+    f(o.h.sin);
     f(o.min);
     f(o.max);
   }
-  f(r.flap.beta0), f(r.flap.a1), f(r.flap.b1), f(r.lag.beta0), f(r.lag.a1), f(r.lag.b1);
-  f(r.flap_min), f(r.flap_max), f(r.thrust), f(r.torque);
+  f(r.thrust), f(r.torque);
   for (int i = 0; i < 3; ++i) f(r.hub_force[i]), f(r.hub_moment[i]);
   f(r.ct), f(r.cq), f(r.cp), f(r.ct_over_sigma), f(r.collective);
 }
@@ -278,9 +333,9 @@ inline double window_change_ratio(const revolution_statistics& a, const revoluti
   for (std::size_t i = 0; i < no; ++i) {
     const auto &ha = a.mean.observables[i].h, &hb = b.mean.observables[i].h;
     const auto &sa = a.stddev.observables[i].h, &sb = b.stddev.observables[i].h;
-    check(ha.beta0, hb.beta0, sa.beta0, sb.beta0, tolerance);
-    check(ha.a1, hb.a1, sa.a1, sb.a1, tolerance);
-    check(ha.b1, hb.b1, sa.b1, sb.b1, tolerance);
+    check(ha.mean, hb.mean, sa.mean, sb.mean, tolerance);
+    check(ha.cos, hb.cos, sa.cos, sb.cos, tolerance);
+    check(ha.sin, hb.sin, sa.sin, sb.sin, tolerance);
   }
   check(a.mean.ct / sigma, b.mean.ct / sigma, a.stddev.ct / sigma, b.stddev.ct / sigma,
         load_tolerance);
@@ -290,8 +345,8 @@ inline double window_change_ratio(const revolution_statistics& a, const revoluti
 }
 
 /// Tip-path-plane angle [rad]: alpha_tpp = alpha_s + a1 (design §5).
-inline double tip_path_plane_angle(double shaft_tilt, const harmonics& h) {
-  return shaft_tilt + h.a1;
+inline double tip_path_plane_angle(double shaft_tilt, const flapping& f) {
+  return shaft_tilt + f.a1;
 }
 
 }  // namespace azimuth::analysis

@@ -5,9 +5,11 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "azimuth/blade/concepts.hpp"
+#include "azimuth/blade/hinge.hpp"
 #include "azimuth/core/error.hpp"
 #include "azimuth/core/stage_types.hpp"
 #include "azimuth/core/transforms.hpp"
@@ -15,14 +17,6 @@
 #include "azimuth/integrate/concepts.hpp"
 
 namespace azimuth::blade {
-
-/// One hinge: optional spring and viscous damper, or locked at its preset angle.
-struct hinge {
-  double spring = 0;    ///< rotational stiffness k [N m/rad] about the preset angle
-  double damper = 0;    ///< viscous damping c [N m s/rad]
-  double preset = 0;    ///< spring-neutral angle, and the angle held when locked [rad]
-  bool locked = false;  ///< true: the degree of freedom is frozen at `preset`
-};
 
 /// Mass moments of the part of the blade outboard of a hinge (about that hinge).
 struct mass_moments {
@@ -77,7 +71,12 @@ class rigid_hinged {
   /// What the analysis reports: the flap and lag hinge angles [rad]. A hinge past +-90 deg is a
   /// runaway (the rotor would fold).
   static constexpr std::array<observable_info, 2> observables{
-      {{"flap", true, 0.5 * pi}, {"lag", true, 0.5 * pi}}};
+      {{"flap", true, 0.5 * pi, observable_role::flapping},
+       {"lag", true, 0.5 * pi, observable_role::lead_lag}}};
+  /// What else can make a hinge run away (the solver's divergence message).
+  static constexpr std::string_view divergence_hint =
+      "a free hinge without spring or damper (a lag hinge needs a damper), a locked degree of "
+      "freedom with too light a blade, an inertia inconsistent with the blade's mass";
 
   /// Scratch reused across steps: per blade poses and loads, and the stacked rotor state.
   struct workspace {
@@ -314,11 +313,7 @@ class rigid_hinged {
             vec3(sb, 0, -cb)};
   }
 
-  static void validate_hinge(const hinge& h, const std::string& name) {
-    require_non_negative(h.spring, name + ".spring");
-    require_non_negative(h.damper, name + ".damper");
-    require_finite(h.preset, name + ".preset");
-  }
+  static void validate_hinge(const hinge& h, const std::string& name) { h.validate(name); }
   double offset_a() const noexcept { return p_.hub.lag_hinge_offset - p_.hub.flap_hinge_offset; }
 
   void compute_mass() {

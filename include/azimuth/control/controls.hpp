@@ -86,6 +86,17 @@ struct controls {
   }
 };
 
+/// Saves or restores controls (core/archive.hpp).
+template <class Ar>
+void serialize(Ar& ar, controls& c) {
+  ar("collective", c.collective);
+  ar("reference", c.reference);
+  ar("a1_cyclic", c.a1_cyclic);
+  ar("b1_cyclic", c.b1_cyclic);
+  ar("omega", c.omega);
+  ar("spinup_time", c.spinup_time);
+}
+
 /// Operating condition of the rotor (wind tunnel or flight), in the hub frame H conventions.
 struct flight_condition {
   double speed = 0;                   ///< free-stream speed V [m/s], the air coming from the front

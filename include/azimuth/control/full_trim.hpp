@@ -133,6 +133,24 @@ struct full_trim_result {
   std::vector<double> residual;
 };
 
+/// What a full trim leaves behind for a run that resumes it (restart files): the revolutions
+/// run so far (the count continues), the last revolution (so the resumed periodic solve can judge
+/// its first revolution), and the Jacobian of the targets with respect to the controls (so the
+/// resumed trim does not recompute it). Filled by `full_trim`; given back to continue.
+struct trim_memory {
+  int revolutions = 0;                              ///< revolutions run over all trims
+  std::optional<analysis::revolution_summary> last;  ///< the last revolution, if any
+  Eigen::MatrixXd jacobian;  ///< d residual / d controls of the last trim (empty: none)
+};
+
+/// Saves or restores a trim_memory (core/archive.hpp).
+template <class Ar>
+void serialize(Ar& ar, trim_memory& m) {
+  ar("revolutions", m.revolutions);
+  ar("last", m.last);
+  ar("jacobian", m.jacobian);
+}
+
 namespace detail {
 
 // The target residuals of a revolution, scaled by their tolerances.
@@ -145,8 +163,8 @@ inline Eigen::VectorXd trim_residual(const full_trim_options& o,
   const double target_cts = o.ct_over_sigma ? *o.ct_over_sigma : *o.ct / sigma;
   r(0) = (s.ct_over_sigma - target_cts) / o.ct_tolerance;
   if (o.target == trim_target::thrust_and_flapping) {
-    r(1) = (s.flap.a1 - o.a1) / o.flapping_tolerance;
-    r(2) = (s.flap.b1 - o.b1) / o.flapping_tolerance;
+    r(1) = (s.flap().a1 - o.a1) / o.flapping_tolerance;
+    r(2) = (s.flap().b1 - o.b1) / o.flapping_tolerance;
   } else if (o.target == trim_target::thrust_and_hub_moments) {
     r(1) = (s.hub_moment.x() - o.hub_mx) / moment_scale / o.moment_tolerance;
     r(2) = (s.hub_moment.y() - o.hub_my) / moment_scale / o.moment_tolerance;
@@ -217,8 +235,11 @@ inline Eigen::VectorXd newton_step(const Eigen::MatrixXd& jac, const Eigen::Vect
 /// one revolution late, and at the latest when the solve ends or throws); `on_step(solver)` after
 /// each step. Throws parameter_error for invalid options or when the controls cannot move the
 /// targets (singular Jacobian), divergence_error from the solver.
+///
+/// `memory` continues a trim (trim_memory: revolution count, last revolution, Jacobian) and
+/// receives what this one leaves.
 template <class Solver, class OnRevolution = no_observer, class OnStep = no_observer>
-full_trim_result full_trim(Solver& solver, const full_trim_options& opt,
+full_trim_result full_trim(Solver& solver, const full_trim_options& opt, trim_memory& memory,
                            OnRevolution&& on_revolution = {}, OnStep&& on_step = {}) {
   opt.validate();
   const int n = trim_control_count(opt.target);
@@ -229,7 +250,9 @@ full_trim_result full_trim(Solver& solver, const full_trim_options& opt,
   const double moment_scale =
       sigma / analysis::torque_coefficient(1.0, solver.flight().density, omega, radius);
   full_trim_result res;
+  res.revolutions = memory.revolutions;
   int phase_iteration = 0, phase_column = 0;
+  std::optional<analysis::revolution_summary> previous = memory.last;
 
   // One periodic solve at the current controls, reporting each revolution one late (so that
   // the periodic flag of the solve's last revolution is known).
@@ -252,11 +275,12 @@ full_trim_result full_trim(Solver& solver, const full_trim_options& opt,
             pending = s;
             pending->revolution = ++res.revolutions;
           },
-          on_step);
+          on_step, previous ? &*previous : nullptr);
     } catch (...) {
       emit(false, false);
       throw;
     }
+    previous.reset();
     res.last = tr.last;
     res.last.revolution = res.revolutions;
     res.control = flown;
@@ -274,12 +298,20 @@ full_trim_result full_trim(Solver& solver, const full_trim_options& opt,
     return solve(last_possible);
   };
 
+  auto remember = [&](const Eigen::MatrixXd& jac) {
+    memory.revolutions = res.revolutions;
+    memory.last = res.last;
+    memory.jacobian = jac;
+  };
   Eigen::VectorXd u = detail::control_vector(solver.control(), n);
   Eigen::VectorXd r = solve(true);
-  if (n == 0) return res;
-
-  Eigen::MatrixXd jac(n, n);
-  bool fresh_needed = true;
+  const bool resumed = memory.jacobian.rows() == n && memory.jacobian.cols() == n && n > 0;
+  Eigen::MatrixXd jac = resumed ? memory.jacobian : Eigen::MatrixXd(n, n);
+  if (n == 0) {
+    remember(Eigen::MatrixXd());
+    return res;
+  }
+  bool fresh_needed = !resumed;
   for (int it = 1; it <= opt.max_iterations && !res.converged; ++it) {
     if (fresh_needed) {
       phase_iteration = it;
@@ -305,7 +337,17 @@ full_trim_result full_trim(Solver& solver, const full_trim_options& opt,
     u += du;
     r = r1;
   }
+  remember(res.jacobians > 0 || resumed ? jac : Eigen::MatrixXd());
   return res;
+}
+
+/// full_trim from scratch (no memory of an earlier trim).
+template <class Solver, class OnRevolution = no_observer, class OnStep = no_observer>
+full_trim_result full_trim(Solver& solver, const full_trim_options& opt,
+                           OnRevolution&& on_revolution = {}, OnStep&& on_step = {}) {
+  trim_memory memory;
+  return full_trim(solver, opt, memory, std::forward<OnRevolution>(on_revolution),
+                   std::forward<OnStep>(on_step));
 }
 
 }  // namespace azimuth

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -73,55 +74,20 @@ inline double collective_step(const trim_options& opt, double err, double sigma,
 }
 }  // namespace detail
 
-/// Blade models with a small-angle hinge equilibrium (the rigid hinged blade): what
-/// `quasi_static_start` needs besides the blade_model concept.
-template <class B>
-concept hinge_equilibrium_model = requires(const B& b, const typename B::state& s,
-                                           const blade_drive& d,
-                                           const std::vector<section_load>& loads,
-                                           const std::array<double, 2>& q) {
-  { b.generalized_forces(s, d, loads) } -> std::convertible_to<std::array<double, 2>>;
-  { b.static_equilibrium(q, 1.0, 1.0) } -> std::same_as<typename B::state>;
-};
-
-/// Quasi-static start for blade models with a hinge equilibrium (hinge_equilibrium_model): sets
-/// every blade at the equilibrium of the mean hinge moments of the N_b blades, re-initializes the
-/// wake, and, when a target CT/sigma is given, corrects the collective by the same Newton step
-/// as the time march. A start near the periodic state spares the revolutions a slow lag mode
-/// would need.
-template <class Solver>
-requires hinge_equilibrium_model<typename Solver::blade_type>
-void quasi_static_start(Solver& solver, const trim_options& opt, int passes = 8) {
-  const auto& blade = solver.blade();
-  const int nb = solver.number_of_blades();
-  const auto& planform = blade.planform();
-  const double sigma = geometry::solidity(planform, nb);
-  const double omega = solver.control().omega;
-  const double mu = solver.flight().advance_ratio(omega, planform.radius);
-  for (int pass = 0; pass < passes; ++pass) {
-    std::array<double, 2> q{0, 0};
-    for (int k = 0; k < nb; ++k) {
-      const auto g = blade.generalized_forces(solver.state(k), solver.drive_of(k, solver.time()),
-                                              solver.snapshot().blades[k].loads);
-      q[0] += g[0] / nb;
-      q[1] += g[1] / nb;
-    }
-    solver.set_states(blade.static_equilibrium(q, omega, solver.flight().gravity));
-    if (opt.target_ct_over_sigma) {
-      const double ct = analysis::thrust_coefficient(solver.loads().thrust, solver.flight().density,
-                                                     omega, planform.radius);
-      const double err = *opt.target_ct_over_sigma - ct / sigma;
-      const double step = detail::collective_step(opt, err, sigma, mu, ct);
-      auto c = solver.control();
-      c.collective += step;
-      solver.set_controls(c);
-    }
-    solver.reset(solver.time());
-  }
-}
-
 namespace detail {
 /// The progress line of one revolution (run_to_periodic, trim_options::progress).
+/// The first observable's mean and first harmonics as text ("flap 3.412 cos -0.710 sin -0.051
+/// deg"), in degrees for angles, fractions of R otherwise.
+inline std::string first_harmonics_text(const analysis::revolution_summary& sum) {
+  if (sum.observables.empty()) return "";
+  const auto& o = sum.observables.front();
+  const double k = o.angle ? rad_to_deg(1.0) : 1.0;
+  char buf[120];
+  std::snprintf(buf, sizeof buf, "%s %.3f cos %.3f sin %.3f %s", o.name.c_str(), k * o.h.mean,
+                k * o.h.cos, k * o.h.sin, o.angle ? "deg" : "R");
+  return buf;
+}
+
 template <class Solver>
 void print_revolution(const Solver& solver, const trim_options& opt,
                       const analysis::revolution_summary& sum, int rev,
@@ -129,11 +95,10 @@ void print_revolution(const Solver& solver, const trim_options& opt,
   const int n = solver.settings().steps_per_revolution;
   const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::fprintf(stderr,
-               "  rev %3d  step %6ld  CT/sigma %.5f  beta0 %.3f a1 %.3f b1 %.3f deg  %s  "
-               "%.3f ms/step  ETA <= %.2f s\n",
-               rev, static_cast<long>(solver.step_index()), sum.ct_over_sigma,
-               rad_to_deg(sum.flap.beta0), rad_to_deg(sum.flap.a1), rad_to_deg(sum.flap.b1),
-               changes, 1e3 * el / (rev * n), el / rev * (opt.max_revolutions - rev));
+               "  rev %3d  step %6ld  CT/sigma %.5f  %s  %s  %.3f ms/step  ETA <= %.2f s\n", rev,
+               static_cast<long>(solver.step_index()), sum.ct_over_sigma,
+               first_harmonics_text(sum).c_str(), changes, 1e3 * el / (rev * n),
+               el / rev * (opt.max_revolutions - rev));
 }
 
 /// Windowed periodicity (trim_options::averaging_revolutions > 1): collects the revolution; at the
@@ -172,11 +137,9 @@ bool window_revolution(Solver& solver, const trim_options& opt,
                                                   opt.load_tolerance, sigma, opt.statistical_z)
                   : 1e300;
   if (opt.progress) {
-    char changes[160];
-    std::snprintf(changes, sizeof changes,
-                  "window of %d: scatter beta0 %.3f a1 %.3f b1 %.3f deg, change/bound %.2f%s", w,
-                  rad_to_deg(st.stddev.flap.beta0), rad_to_deg(st.stddev.flap.a1),
-                  rad_to_deg(st.stddev.flap.b1), prev_window ? ratio : 0.0,
+    char changes[240];
+    std::snprintf(changes, sizeof changes, "window of %d: scatter %s, change/bound %.2f%s", w,
+                  first_harmonics_text(st.stddev).c_str(), prev_window ? ratio : 0.0,
                   prev_window ? "" : " (first window)");
     print_revolution(solver, opt, st.mean, rev, t0, changes);
   }
@@ -206,9 +169,13 @@ struct no_observer {
 /// `on_revolution(summary)` is called after each revolution, `on_step(solver)` after each step;
 /// both take any callable (e.g. a lambda, a time_history_writer or progress_reporter of
 /// solver/observers.hpp).
+///
+/// `previous`: the revolution before the first one run here (a resumed run's last revolution),
+/// so that the first revolution can already be judged periodic; nullptr: none.
 template <class Solver, class OnRevolution = no_observer, class OnStep = no_observer>
 trim_result run_to_periodic(Solver& solver, const trim_options& opt,
-                            OnRevolution&& on_revolution = {}, OnStep&& on_step = {}) {
+                            OnRevolution&& on_revolution = {}, OnStep&& on_step = {},
+                            const analysis::revolution_summary* previous = nullptr) {
   require(opt.max_revolutions >= 1, "trim_options.max_revolutions", "must be >= 1, got ",
           opt.max_revolutions);
   require_positive(opt.lift_slope, "trim_options.lift_slope");
@@ -228,6 +195,7 @@ trim_result run_to_periodic(Solver& solver, const trim_options& opt,
   analysis::revolution_accumulator acc(n, nb, blade_t::observables);
   trim_result res;
   std::optional<analysis::revolution_summary> prev;
+  if (previous) prev = *previous;
   std::vector<analysis::revolution_summary> window;  // averaging_revolutions > 1
   std::optional<analysis::revolution_statistics> prev_window;
   double last_update = 0;

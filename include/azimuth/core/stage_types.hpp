@@ -35,6 +35,22 @@ struct section_load {
   vec3 induced = vec3::Zero();    ///< wake-induced velocity used at this station (H frame) [m/s]
 };
 
+/// Saves or restores a section load (core/archive.hpp).
+template <class Ar>
+void serialize(Ar& ar, section_load& l) {
+  ar("force", l.force);
+  ar("moment", l.moment);
+  ar("gamma", l.gamma);
+  ar("alpha", l.alpha);
+  ar("mach", l.mach);
+  ar("cl", l.cl);
+  ar("cd", l.cd);
+  ar("cm", l.cm);
+  ar("ut", l.ut);
+  ar("up", l.up);
+  ar("induced", l.induced);
+}
+
 /// Drive of one blade at one instant: where the hub puts it and how the swashplate pitches it.
 struct blade_drive {
   double psi = 0;             ///< blade azimuth [rad], 0 aft, increasing with rotation
@@ -45,6 +61,13 @@ struct blade_drive {
   double gravity = 0;         ///< acceleration of gravity along -z of the hub frame [m/s^2]
 };
 
+/// What a blade observable means to the rotor as a whole, for the analyses that need one
+/// particular motion whatever the blade model (the trim to flapping targets, the tip-path plane,
+/// the reports): the blade's flap angle at the root (positive up, whose first harmonics tilt the
+/// tip-path plane), its lead-lag angle at the root (positive against the rotation), or anything
+/// else the model reports.
+enum class observable_role { other, flapping, lead_lag };
+
 /// One scalar a blade model reports to the analysis (harmonics, periodicity, divergence guard).
 /// Values are dimensionless: angles in rad, deflections as fractions of the rotor radius R, so
 /// that one periodicity tolerance applies to all of them.
@@ -52,6 +75,7 @@ struct observable_info {
   const char* name;  ///< identifier used in reports and CSV columns, e.g. "flap"
   bool angle;        ///< true: an angle [rad] (reported in degrees); false: a fraction of R
   double limit;      ///< |value| beyond this is a runaway: the run stops with divergence_error
+  observable_role role = observable_role::other;  ///< what it means to the rotor
 };
 
 /// Geometry and loads of one blade at one instant.

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "azimuth/core/error.hpp"
@@ -16,6 +17,13 @@ namespace azimuth::geometry {
 struct radial_function {
   std::vector<double> r;       ///< strictly increasing breakpoints [m]
   std::vector<double> values;  ///< values at the breakpoints (unit of the quantity)
+
+  radial_function() = default;
+  /// A constant v (implicit, so that a number stands for a constant distribution).
+  radial_function(double v) : r{0.0}, values{v} {}  // NOLINT(google-explicit-constructor)
+  /// Breakpoints and values.
+  radial_function(std::vector<double> radii, std::vector<double> vals)
+      : r(std::move(radii)), values(std::move(vals)) {}
 
   /// A constant function.
   static radial_function constant(double v) { return {{0.0}, {v}}; }

@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,7 +17,8 @@
 #include "azimuth/airfoil/cld.hpp"
 #include "azimuth/airfoil/radial.hpp"
 #include "azimuth/io/toml_errors.hpp"
-#include "azimuth/solver/rotor_case.hpp"
+#include "azimuth/case/rotor_case.hpp"
+#include "azimuth/wake/vortex_particles/dynamics.hpp"
 
 namespace azimuth::io {
 
@@ -216,6 +218,80 @@ class airfoil_reader {
   const std::vector<std::string>& notes() const noexcept { return notes_; }
 };
 
+// An array of three numbers, or of [r, v1, v2, v3] rows (r [m] strictly increasing): three
+// radial functions (the section inertia of a beam blade).
+inline std::array<geometry::radial_function, 3> read_radial3(toml_table_reader& t,
+                                                            const std::string& key,
+                                                            const std::array<double, 3>& fallback) {
+  std::array<geometry::radial_function, 3> out{fallback[0], fallback[1], fallback[2]};
+  const toml::node* n = t.get(key);
+  if (!n) return out;
+  const toml::array* a = n->as_array();
+  if (!a || a->empty())
+    t.fail(key, "expected [i1, i2, i3] or an array of [r, i1, i2, i3] rows, found " +
+                    std::string(a ? "an empty array" : toml_type_name(*n)));
+  if (!a->get(0)->is_array()) {
+    if (a->size() != 3)
+      t.fail(key, "expected three numbers [i1, i2, i3], found " + std::to_string(a->size()));
+    for (std::size_t i = 0; i < 3; ++i)
+      out[i] = t.number_of(*a->get(i), key + "[" + std::to_string(i) + "]");
+    return out;
+  }
+  for (auto& f : out) f = geometry::radial_function{};
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::node& e = *a->get(i);
+    const std::string at = key + "[" + std::to_string(i) + "]";
+    const toml::array* row = e.as_array();
+    if (!row || row->size() != 4)
+      t.fail_at(e, at, "expected a row [r, i1, i2, i3], found " + std::string(toml_type_name(e)));
+    const double r = t.number_of(*row->get(0), at);
+    if (i > 0 && !(r > out[0].r.back()))
+      t.fail_at(e, at,
+                "radii must be strictly increasing, got r = " + azimuth::detail::fmt(r) +
+                    " m after " + azimuth::detail::fmt(out[0].r.back()) + " m");
+    for (std::size_t k = 0; k < 3; ++k) {
+      out[k].r.push_back(r);
+      out[k].values.push_back(t.number_of(*row->get(k + 1), at));
+    }
+  }
+  return out;
+}
+
+// Every key of the document (dotted) with its value as TOML text, depth first in file order.
+inline void flatten(const toml::table& t, const std::string& prefix,
+                    std::vector<std::pair<std::string, std::string>>& out) {
+  for (auto&& [k, v] : t) {
+    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (const toml::table* sub = v.as_table()) {
+      flatten(*sub, key, out);
+      continue;
+    }
+    std::ostringstream os;
+    if (const toml::array* a = v.as_array())
+      os << *a;
+    else
+      v.visit([&](const auto& x) { os << x; });
+    out.emplace_back(key, os.str());
+  }
+}
+
+// The keys that define the model (what a restart file must match): everything but the title,
+// the controls (a restart's controls replace them), the trim and the periodicity settings.
+inline std::vector<std::pair<std::string, std::string>> model_keys(const toml::table& root) {
+  std::vector<std::pair<std::string, std::string>> all, out;
+  flatten(root, "", all);
+  for (auto& kv : all) {
+    const std::string& k = kv.first;
+    const bool run_control =
+        k == "title" || k.rfind("controls.", 0) == 0 || k.rfind("trim.", 0) == 0 ||
+        k == "numerics.max_revolutions" || k == "numerics.min_revolutions" ||
+        k == "numerics.harmonic_tolerance_deg" || k == "numerics.load_tolerance" ||
+        k == "numerics.averaging_revolutions";
+    if (!run_control) out.push_back(std::move(kv));
+  }
+  return out;
+}
+
 inline std::vector<std::string> names_of_wakes() {
   std::vector<std::string> v;
   for (const auto& w : wake_kinds) v.emplace_back(w.name);
@@ -234,8 +310,7 @@ inline std::vector<std::string> names_of_targets() {
 /// not apply (a thin airfoil's lift_slope next to tables only) are listed in rotor_case::notes.
 /// Throws, for the first mistake found, file_error(case file, line, "<key>: <why>") (unknown key,
 /// wrong type, missing table or key, a file that does not exist or cannot be read, a bad value), or
-/// parameter_error
-/// ("--set KEY=VALUE", why) when the mistake is in an override.
+/// parameter_error ("--set KEY=VALUE", why) when the mistake is in an override.
 inline rotor_case read_rotor_case(const std::filesystem::path& file,
                                   const rotor_case_options& opt = {}) {
   using detail::case_key;
@@ -248,16 +323,26 @@ inline rotor_case read_rotor_case(const std::filesystem::path& file,
   rotor_case c;
   c.source = path;
   toml_table_reader root(doc, &doc.root(), "");
-  root.expect(
-      {"title", "rotor", "hub", "mass", "operating", "controls", "trim", "wake", "numerics"});
+  root.expect({"title", "rotor", "blade", "hub", "mass", "operating", "controls", "trim", "wake",
+               "numerics"});
   c.title = root.string_or("title", file.stem().string());
+
+  // [blade]: the model first (what [hub] and [mass] mean depends on it)
+  toml_table_reader bl(doc, root.table("blade", false), "blade");
+  const bool beam = bl.choice_or("model", "rigid", {"rigid", "beam"}) == "beam";
+  if (beam) {
+    bl.expect({"model", "elements", "root", "stiffness_scale", "section"});
+    c.blade.params = blade::elastic_blade_params{};
+  } else {
+    bl.expect({"model"});
+  }
 
   // [rotor]
   toml_table_reader rotor(doc, root.table("rotor", true), "rotor");
   rotor.expect({"blades", "radius", "root_cutout", "chord", "twist_deg", "stations", "spacing",
                 "airfoil", "lift_slope", "cd0", "cd2"});
   c.blades = static_cast<int>(rotor.integer("blades", 1, 64));
-  auto& pf = c.blade.planform;
+  auto& pf = c.blade.planform();
   pf.radius = rotor.checked("radius", rotor.number("radius"), true);
   pf.root_cutout = rotor.checked("root_cutout", rotor.number_or("root_cutout", 0.0), false);
   pf.chord = detail::read_radial(rotor, "chord", 1.0, std::nullopt);
@@ -273,66 +358,114 @@ inline rotor_case read_rotor_case(const std::filesystem::path& file,
   c.airfoil = foils.read(pf.root_cutout);
   c.notes.insert(c.notes.end(), foils.notes().begin(), foils.notes().end());
 
-  // [hub]
+  // [hub]: offsets, springs, dampers, locks and precone act at the hinges of either blade
   toml_table_reader hub(doc, root.table("hub", true), "hub");
   hub.expect({"flap_hinge_offset", "lag_hinge_offset", "flap", "lag", "flap_spring", "lag_spring",
               "flap_damper", "lag_damper", "precone_deg"});
-  auto& h = c.blade.hub;
-  h.flap_hinge_offset =
+  const double e_flap =
       hub.checked("flap_hinge_offset", hub.number_or("flap_hinge_offset", 0.0), false);
-  h.lag_hinge_offset = hub.checked("lag_hinge_offset",
-                                   hub.number_or("lag_hinge_offset", h.flap_hinge_offset), false);
-  c.blade.flap.locked = hub.choice_or("flap", "free", {"free", "locked"}) == "locked";
-  c.blade.lag.locked = hub.choice_or("lag", "free", {"free", "locked"}) == "locked";
-  c.blade.flap.spring = hub.checked("flap_spring", hub.number_or("flap_spring", 0.0), false);
-  c.blade.lag.spring = hub.checked("lag_spring", hub.number_or("lag_spring", 0.0), false);
-  c.blade.flap.damper = hub.checked("flap_damper", hub.number_or("flap_damper", 0.0), false);
-  c.blade.lag.damper = hub.checked("lag_damper", hub.number_or("lag_damper", 0.0), false);
-  c.blade.flap.preset = deg_to_rad(hub.number_or("precone_deg", 0.0));
+  const double e_lag =
+      hub.checked("lag_hinge_offset", hub.number_or("lag_hinge_offset", e_flap), false);
+  blade::hinge flap, lag;
+  flap.locked = hub.choice_or("flap", "free", {"free", "locked"}) == "locked";
+  lag.locked = hub.choice_or("lag", "free", {"free", "locked"}) == "locked";
+  flap.spring = hub.checked("flap_spring", hub.number_or("flap_spring", 0.0), false);
+  lag.spring = hub.checked("lag_spring", hub.number_or("lag_spring", 0.0), false);
+  flap.damper = hub.checked("flap_damper", hub.number_or("flap_damper", 0.0), false);
+  lag.damper = hub.checked("lag_damper", hub.number_or("lag_damper", 0.0), false);
+  const double precone_deg = hub.number_or("precone_deg", 0.0);
+  if (!(std::abs(precone_deg) < 90)) hub.fail("precone_deg", "must be within +-90 deg");
+  flap.preset = deg_to_rad(precone_deg);
 
-  // [mass] (optional when both hinges are locked: a locked blade's mass does not enter)
-  const bool rigid = c.blade.flap.locked && c.blade.lag.locked;
-  toml_table_reader mass(doc, root.table("mass", !rigid), "mass");
-  if (mass.present()) {
-    mass.expect({"mass_per_length", "mass_start", "flap_first_moment", "flap_inertia"});
-    c.blade.mass_per_length = detail::read_radial(mass, "mass_per_length", 1.0, std::nullopt);
-    c.blade.mass_start = mass.checked("mass_start", mass.number_or("mass_start", 0.0), false);
-    if (auto s = mass.optional_number("flap_first_moment"))
-      c.blade.flap_first_moment = mass.checked("flap_first_moment", *s, true);
-    if (auto i = mass.optional_number("flap_inertia"))
-      c.blade.flap_inertia = mass.checked("flap_inertia", *i, true);
+  toml_table_reader mass(doc, root.table("mass", false), "mass");
+  toml_table_reader section(doc, beam ? bl.table("section", true) : nullptr, "blade.section");
+  if (auto* r = c.blade.rigid()) {
+    r->hub.flap_hinge_offset = e_flap;
+    r->hub.lag_hinge_offset = e_lag;
+    r->flap = flap;
+    r->lag = lag;
+    // [mass] (optional when both hinges are locked: a locked blade's mass does not enter)
+    const bool locked = flap.locked && lag.locked;
+    if (!mass.present() && !locked) root.table("mass", true);
+    if (mass.present()) {
+      mass.expect({"mass_per_length", "mass_start", "flap_first_moment", "flap_inertia"});
+      r->mass_per_length = detail::read_radial(mass, "mass_per_length", 1.0, std::nullopt);
+      r->mass_start = mass.checked("mass_start", mass.number_or("mass_start", 0.0), false);
+      if (auto s = mass.optional_number("flap_first_moment"))
+        r->flap_first_moment = mass.checked("flap_first_moment", *s, true);
+      if (auto i = mass.optional_number("flap_inertia"))
+        r->flap_inertia = mass.checked("flap_inertia", *i, true);
+    }
   } else {
-    c.blade.mass_per_length = geometry::radial_function::constant(1.0);  // nominal, unused
+    auto& b = *c.blade.beam();
+    if (mass.present())
+      mass.fail("mass_per_length", "a beam blade's mass is blade.section.mass_per_length "
+                                   "(the [mass] table is the rigid blade's)");
+    if (e_lag != e_flap)
+      hub.fail("lag_hinge_offset", "a beam blade's flap and lag hinges coincide: give "
+                                   "lag_hinge_offset = flap_hinge_offset (or leave it out)");
+    b.root_offset = e_flap;
+    b.flap = flap;
+    b.lag = lag;
+    b.root = bl.choice_or("root", "hinged", {"hinged", "clamped"}) == "clamped"
+                 ? blade::blade_root::clamped
+                 : blade::blade_root::hinged;
+    b.elements = static_cast<int>(bl.integer_or("elements", 16, 2, 10000));
+    b.stiffness_scale =
+        bl.checked("stiffness_scale", bl.number_or("stiffness_scale", 1.0), true);
+    section.expect({"EA", "GA2", "GA3", "GJ", "EI2", "EI3", "mass_per_length", "inertia"});
+    auto& sc = b.section;
+    sc.ea = detail::read_radial(section, "EA", 1.0, std::nullopt);
+    sc.ga2 = detail::read_radial(section, "GA2", 1.0, std::nullopt);
+    sc.ga3 = detail::read_radial(section, "GA3", 1.0, std::nullopt);
+    sc.gj = detail::read_radial(section, "GJ", 1.0, std::nullopt);
+    sc.ei2 = detail::read_radial(section, "EI2", 1.0, std::nullopt);
+    sc.ei3 = detail::read_radial(section, "EI3", 1.0, std::nullopt);
+    sc.mass_per_length = detail::read_radial(section, "mass_per_length", 1.0, std::nullopt);
+    if (!section.has("inertia")) section.require("inertia");
+    sc.inertia = detail::read_radial3(section, "inertia", {0, 0, 0});
   }
 
   // [operating]
   toml_table_reader op(doc, root.table("operating", true), "operating");
   op.expect({"omega", "rpm", "density", "speed_of_sound", "advance_ratio", "speed",
-             "shaft_tilt_deg", "gravity"});
+             "shaft_tilt_deg", "gravity", "density_ramp_revs"});
   const auto omega = op.optional_number("omega"), rpm = op.optional_number("rpm");
   if (omega && rpm) op.fail("rpm", "give omega or rpm, not both");
   if (!omega && !rpm) op.fail("omega", "missing (required; or give rpm)");
   c.control.omega =
       omega ? op.checked("omega", *omega, true) : op.checked("rpm", *rpm, true) * 2 * pi / 60;
+  if (auto* b = c.blade.beam()) b->omega = c.control.omega;
   auto& f = c.flight;
   f.density = op.checked("density", op.number_or("density", 1.225), true);
   f.speed_of_sound = op.checked("speed_of_sound", op.number_or("speed_of_sound", 340.3), true);
-  f.shaft_tilt = deg_to_rad(op.number_or("shaft_tilt_deg", 0.0));
-  if (!(std::abs(f.shaft_tilt) < 0.5 * pi)) op.fail("shaft_tilt_deg", "must be within +-90 deg");
+  const double tilt_deg = op.number_or("shaft_tilt_deg", 0.0);
+  if (!(std::abs(tilt_deg) < 90)) op.fail("shaft_tilt_deg", "must be within +-90 deg");
+  f.shaft_tilt = deg_to_rad(tilt_deg);
   f.gravity = op.checked("gravity", op.number_or("gravity", standard_gravity), false);
+  const bool gravity = f.gravity > 0;
+  std::visit([&](auto& p) { p.gravity = gravity; }, c.blade.params);
   const auto mu = op.optional_number("advance_ratio"), speed = op.optional_number("speed");
   if (mu && speed) op.fail("speed", "give advance_ratio or speed, not both");
   if (mu)
     f.speed = op.checked("advance_ratio", *mu, false) * c.control.omega * pf.radius /
               std::cos(f.shaft_tilt);
   if (speed) f.speed = op.checked("speed", *speed, false);
+  f.density_ramp_time = op.checked("density_ramp_revs", op.number_or("density_ramp_revs", 0.0),
+                                   false) *
+                        2 * pi / c.control.omega;
 
   // [controls]
   toml_table_reader ctl(doc, root.table("controls", true), "controls");
   ctl.expect({"collective_deg", "cyclic_cos_deg", "cyclic_sin_deg", "collective_reference"});
-  c.control.collective = deg_to_rad(ctl.number("collective_deg"));
-  c.control.a1_cyclic = deg_to_rad(ctl.number_or("cyclic_cos_deg", 0.0));
-  c.control.b1_cyclic = deg_to_rad(ctl.number_or("cyclic_sin_deg", 0.0));
+  auto angle = [](toml_table_reader& t, const char* key, std::optional<double> fallback) {
+    const double v = fallback ? t.number_or(key, *fallback) : t.number(key);
+    if (!(std::abs(v) <= 90)) t.fail(key, "must be within +-90 deg, got " + azimuth::detail::fmt(v));
+    return deg_to_rad(v);
+  };
+  c.control.collective = angle(ctl, "collective_deg", std::nullopt);
+  c.control.a1_cyclic = angle(ctl, "cyclic_cos_deg", 0.0);
+  c.control.b1_cyclic = angle(ctl, "cyclic_sin_deg", 0.0);
   const std::string ref =
       ctl.choice_or("collective_reference", "r75", {"r75", "root", "zero_twist"});
   c.control.reference = ref == "root"         ? collective_reference::root
@@ -341,11 +474,18 @@ inline rotor_case read_rotor_case(const std::filesystem::path& file,
 
   // [trim]
   toml_table_reader trim(doc, root.table("trim", false), "trim");
-  trim.expect({"target", "ct_over_sigma", "ct", "a1_deg", "b1_deg", "hub_mx", "hub_my",
+  trim.expect({"target", "method", "ct_over_sigma", "ct", "a1_deg", "b1_deg", "hub_mx", "hub_my",
                "max_iterations", "ct_tolerance", "flapping_tolerance_deg", "moment_tolerance",
-               "perturbation_deg", "max_step_deg", "stall_ratio"});
+               "perturbation_deg", "max_step_deg", "stall_ratio", "lift_slope"});
   auto& t = c.trim;
   t.target = *parse_trim_target(trim.choice_or("target", "none", detail::names_of_targets()));
+  c.method = trim.choice_or("method", "newton", {"newton", "march"}) == "march"
+                 ? trim_method::march
+                 : trim_method::newton;
+  if (c.method == trim_method::march && t.target != trim_target::none &&
+      t.target != trim_target::thrust)
+    trim.fail("method", "'march' trims the thrust only (target \"thrust\"), not '" +
+                            std::string(to_string(t.target)) + "'");
   t.ct_over_sigma = trim.optional_number("ct_over_sigma");
   t.ct = trim.optional_number("ct");
   if (t.target != trim_target::none) {
@@ -369,11 +509,13 @@ inline rotor_case read_rotor_case(const std::filesystem::path& file,
   t.max_step = deg_to_rad(trim.checked("max_step_deg", trim.number_or("max_step_deg", 3.0), true));
   t.stall_ratio = trim.number_or("stall_ratio", 0.5);
   if (!(t.stall_ratio > 0 && t.stall_ratio < 1)) trim.fail("stall_ratio", "must be in (0, 1)");
+  if (auto a = trim.optional_number("lift_slope")) c.lift_slope = trim.checked("lift_slope", *a, true);
 
   // [wake]: the model, then the keys of its kind
   toml_table_reader wk(doc, root.table("wake", false), "wake");
   c.wake.kind = *parse_wake_kind(wk.choice_or("model", "drees", detail::names_of_wakes()));
   std::vector<std::string> wake_keys{"model"};
+  double inboard_revs = 0;
   if (info(c.wake.kind).frozen) {
     auto& w = c.wake.frozen;
     w.tip_loss = wk.boolean_or("tip_loss", false);
@@ -389,30 +531,50 @@ inline rotor_case read_rotor_case(const std::filesystem::path& file,
     w.particles_per_step = static_cast<int>(wk.integer_or("particles_per_step", 2, 1, 64));
     w.filament_core =
         wk.checked("filament_core", wk.number_or("filament_core", w.filament_core), true);
-    w.removal_distance =
-        wk.checked("removal_radii", wk.number_or("removal_radii", 3.0), false) * pf.radius;
+    const double removal = wk.checked("removal_radii", wk.number_or("removal_radii", 3.0), false);
+    if (removal > 0 && removal < wake::min_removal_radii)
+      wk.fail("removal_radii", wake::removal_bound_reason(removal));
+    w.removal_distance = removal * pf.radius;
     w.dynamics.relaxation = wk.number_or("relaxation", w.dynamics.relaxation);
+    const std::string stretching = wk.choice_or("stretching", "none", {"none", "classic", "transposed"});
+    w.dynamics.stretching = stretching == "classic"      ? vpm::stretching_scheme::classic
+                            : stretching == "transposed" ? vpm::stretching_scheme::transposed
+                                                         : vpm::stretching_scheme::none;
+    const std::string scheme = wk.choice_or("integrator", "ab2", {"euler", "rk3", "ab2"});
+    w.dynamics.integrator = scheme == "euler" ? vpm::time_scheme::euler
+                            : scheme == "rk3" ? vpm::time_scheme::rk3
+                                              : vpm::time_scheme::ab2;
+    w.start_step = wk.integer_or("start_step", 0, 0, 100000000);
+    const double cutoff =
+        wk.checked("inboard_cutoff_radii", wk.number_or("inboard_cutoff_radii", 0.0), false);
+    if (!(cutoff <= 1)) wk.fail("inboard_cutoff_radii", "must be in [0, 1] (a fraction of R)");
+    w.inboard_cutoff_radius = cutoff * pf.radius;
+    inboard_revs = wk.checked("inboard_cutoff_revs", wk.number_or("inboard_cutoff_revs", 0.0), false);
     c.wake.double_precision = wk.choice_or("precision", "float", {"float", "double"}) == "double";
+    if (wk.choice_or("evaluator", "tree", {"tree", "direct"}) == "direct")
+      c.wake.evaluator.crossover = vpm::tree_evaluator::never_tree;
     auto& cp = c.settings.coupling;
     cp.iterations = static_cast<int>(wk.integer_or("coupling_iterations", cp.iterations, 1, 10000));
     cp.tolerance =
         wk.checked("coupling_tolerance", wk.number_or("coupling_tolerance", cp.tolerance), true);
     cp.relaxation = wk.number_or("coupling_relaxation", cp.relaxation);
-    wake_keys.insert(
-        wake_keys.end(),
-        {"overlap", "particles_per_step", "filament_core", "removal_radii", "relaxation",
-         "precision", "coupling_iterations", "coupling_tolerance", "coupling_relaxation"});
+    wake_keys.insert(wake_keys.end(),
+                     {"overlap", "particles_per_step", "filament_core", "removal_radii",
+                      "relaxation", "stretching", "integrator", "start_step",
+                      "inboard_cutoff_radii", "inboard_cutoff_revs", "precision", "evaluator",
+                      "coupling_iterations", "coupling_tolerance", "coupling_relaxation"});
   }
   wk.expect(wake_keys);
-  // a wake that starts empty (vpm) has nothing to converge at t = 0: no start-up passes
-  if (info(c.wake.kind).starts_empty) c.settings.initial_passes = 0;
 
   // [numerics]
   toml_table_reader num(doc, root.table("numerics", false), "numerics");
   num.expect({"steps_per_revolution", "max_revolutions", "min_revolutions",
-              "harmonic_tolerance_deg", "load_tolerance", "small_angle_aerodynamics"});
+              "harmonic_tolerance_deg", "load_tolerance", "averaging_revolutions",
+              "small_angle_aerodynamics", "newton_tolerance", "rho_inf"});
   c.settings.steps_per_revolution =
       static_cast<int>(num.integer_or("steps_per_revolution", 72, 8, 100000));
+  c.wake.particles.inboard_cutoff_steps =
+      std::lround(inboard_revs * c.settings.steps_per_revolution);
   auto& p = t.periodic;
   p.max_revolutions = static_cast<int>(num.integer_or("max_revolutions", 80, 1, 1000000));
   // the default minimum yields to a smaller maximum; an explicit one must not exceed it
@@ -421,13 +583,26 @@ inline rotor_case read_rotor_case(const std::filesystem::path& file,
   p.harmonic_tolerance = deg_to_rad(
       num.checked("harmonic_tolerance_deg", num.number_or("harmonic_tolerance_deg", 0.002), true));
   p.load_tolerance = num.checked("load_tolerance", num.number_or("load_tolerance", 2e-5), true);
+  p.averaging_revolutions = static_cast<int>(num.integer_or("averaging_revolutions", 1, 1, 1000));
+  if (p.averaging_revolutions > 1 && c.method != trim_method::march)
+    num.fail("averaging_revolutions",
+             "windowed periodicity needs trim.method = \"march\" (the Newton trim compares "
+             "single revolutions)");
   if (p.min_revolutions > p.max_revolutions)
     num.fail("min_revolutions",
              "must not exceed max_revolutions (" + std::to_string(p.max_revolutions) + ")");
   c.settings.aero.small_angle = num.boolean_or("small_angle_aerodynamics", false);
+  for (const char* key : {"newton_tolerance", "rho_inf"})
+    if (num.has(key) && !beam)
+      c.notes.push_back(num.where(key) + "applies to the beam blade (blade.model = \"beam\") "
+                                         "only: ignored");
+  c.blade.beam_integrator.tolerance = num.checked(
+      "newton_tolerance",
+      num.number_or("newton_tolerance", info(c.wake.kind).frozen ? 1e-9 : 1e-5), true);
+  c.blade.beam_integrator.rho_inf = num.number_or("rho_inf", c.blade.beam_integrator.rho_inf);
 
   // The library's own checks (cross-key constraints), reported against the keys they concern.
-  const std::map<std::string, case_key> keys{
+  std::map<std::string, case_key> keys{
       {"planform.radius", {&rotor, "radius"}},
       {"planform.root_cutout", {&rotor, "root_cutout"}},
       {"planform.chord", {&rotor, "chord"}},
@@ -435,15 +610,10 @@ inline rotor_case read_rotor_case(const std::filesystem::path& file,
       {"planform.stations", {&rotor, "stations"}},
       {"hub.flap_hinge_offset", {&hub, "flap_hinge_offset"}},
       {"hub.lag_hinge_offset", {&hub, "lag_hinge_offset"}},
-      {"rigid_hinged_params.flap.spring", {&hub, "flap_spring"}},
-      {"rigid_hinged_params.flap.damper", {&hub, "flap_damper"}},
-      {"rigid_hinged_params.flap.preset", {&hub, "precone_deg"}},
-      {"rigid_hinged_params.lag.spring", {&hub, "lag_spring"}},
-      {"rigid_hinged_params.lag.damper", {&hub, "lag_damper"}},
-      {"rigid_hinged_params.mass_per_length", {&mass, "mass_per_length"}},
-      {"rigid_hinged_params.flap_first_moment", {&mass, "flap_first_moment"}},
-      {"rigid_hinged_params.flap_inertia", {&mass, "flap_inertia"}},
       {"controls.omega", {&op, omega ? "omega" : "rpm"}},
+      {"controls.collective", {&ctl, "collective_deg"}},
+      {"controls.a1_cyclic", {&ctl, "cyclic_cos_deg"}},
+      {"controls.b1_cyclic", {&ctl, "cyclic_sin_deg"}},
       {"flight_condition.speed", {&op, mu ? "advance_ratio" : "speed"}},
       {"solver_settings.steps_per_revolution", {&num, "steps_per_revolution"}},
       {"solver_settings.coupling.iterations", {&wk, "coupling_iterations"}},
@@ -460,11 +630,50 @@ inline rotor_case read_rotor_case(const std::filesystem::path& file,
       {"flight_condition.gravity", {&op, "gravity"}},
       {"frozen_params.relaxation_revs", {&wk, "relaxation_revs"}},
       {"frozen_params.loss_floor", {&wk, "loss_floor"}},
+      {"generalized_alpha.tolerance", {&num, "newton_tolerance"}},
+      {"generalized_alpha.rho_inf", {&num, "rho_inf"}},
+      {"planform.solidity", {&rotor, "chord"}},
+      {"trim.lift_slope", {&trim, "lift_slope"}},
   };
-  detail::validate_as(keys, {&rotor, "radius"}, [&] { blade::rigid_hinged check(c.blade); });
+  for (const char* h : {"flap", "lag"}) {
+    const std::string hs = h;
+    for (const char* prefix : {"rigid_hinged_params.", "elastic_blade_params."}) {
+      keys[prefix + hs + ".spring"] = {&hub, hs + "_spring"};
+      keys[prefix + hs + ".damper"] = {&hub, hs + "_damper"};
+      keys[prefix + hs + ".preset"] = {&hub, hs == "flap" ? "precone_deg" : hs};
+      keys[prefix + hs] = {&hub, hs};
+    }
+  }
+  keys["rigid_hinged_params.mass_per_length"] = {&mass, "mass_per_length"};
+  keys["rigid_hinged_params.flap_first_moment"] = {&mass, "flap_first_moment"};
+  keys["rigid_hinged_params.flap_inertia"] = {&mass, "flap_inertia"};
+  keys["elastic_blade_params.root_offset"] = {&hub, "flap_hinge_offset"};
+  keys["elastic_blade_params.elements"] = {&bl, "elements"};
+  keys["elastic_blade_params.stiffness_scale"] = {&bl, "stiffness_scale"};
+  const std::pair<const char*, const char*> section_keys[] = {
+      {"ea", "EA"},   {"ga2", "GA2"}, {"ga3", "GA3"},
+      {"gj", "GJ"},   {"ei2", "EI2"}, {"ei3", "EI3"},
+      {"mass_per_length", "mass_per_length"}, {"inertia[0]", "inertia"},
+      {"inertia[1]", "inertia"},              {"inertia[2]", "inertia"}};
+  for (const auto& [lib, key] : section_keys)
+    keys[std::string("elastic_blade_params.section.") + lib] = {&section, key};
+  const case_key blade_key = beam ? case_key{&bl, "model"} : case_key{&rotor, "radius"};
+  detail::validate_as(keys, blade_key, [&] {
+    std::visit(
+        [](const auto& bp) {
+          using P = std::remove_cvref_t<decltype(bp)>;
+          if constexpr (std::is_same_v<P, blade::rigid_hinged_params>)
+            blade::rigid_hinged check(bp);
+          else
+            blade::elastic_blade check(bp);
+        },
+        c.blade.params);
+  });
   detail::validate_as(keys, {&ctl, "collective_deg"}, [&] { c.control.validate(); });
   detail::validate_as(keys, {&op, "shaft_tilt_deg"}, [&] { c.flight.validate(); });
   detail::validate_as(keys, {&num, "steps_per_revolution"}, [&] { c.settings.validate(); });
+  detail::validate_as(keys, {&num, "newton_tolerance"},
+                      [&] { c.blade.beam_integrator.validate(); });
   detail::validate_as(keys, {&wk, "model"}, [&] {
     if (info(c.wake.kind).frozen)
       c.wake.frozen.validate();
@@ -472,6 +681,8 @@ inline rotor_case read_rotor_case(const std::filesystem::path& file,
       c.wake.particles.validate();
   });
   detail::validate_as(keys, {&trim, "target"}, [&] { c.trim.validate(); });
+  detail::validate_as(keys, {&rotor, "radius"}, [&] { c.validate(); });
+  c.model_keys = detail::model_keys(doc.root());
   return c;
 }
 

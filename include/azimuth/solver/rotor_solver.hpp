@@ -6,6 +6,7 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "azimuth/aero/blade_element.hpp"
@@ -25,15 +26,12 @@ struct solver_settings {
   int steps_per_revolution = 72;       ///< time step dt = 2 pi / (Omega N) [s]; integer so that
                                        ///< revolutions are whole numbers of steps
   aero::blade_element_options aero{};  ///< strip-theory options
-  /// Most start-up passes of wake.initialize with the rotor's own loads in `reset` (fewer when
-  /// the rotor thrust of two passes agrees to 1e-10)
-  int initial_passes = 8;
-  coupling_settings coupling{};  ///< circulation fixed point (circulation-coupled wakes)
+  coupling_settings coupling{};        ///< circulation fixed point (circulation-coupled wakes)
 
   void validate() const {
-    require(steps_per_revolution >= 8, "solver_settings.steps_per_revolution",
-            "needs at least 8 steps per revolution, got ", steps_per_revolution);
-    require_non_negative(initial_passes, "solver_settings.initial_passes");
+    require(steps_per_revolution >= 8 && steps_per_revolution <= 1000000,
+            "solver_settings.steps_per_revolution", "must be in [8, 1000000], got ",
+            steps_per_revolution);
     coupling.validate("solver_settings.coupling");
   }
 };
@@ -45,6 +43,34 @@ struct rotor_loads {
   vec3 force = vec3::Zero();   ///< total aerodynamic force [N]
   vec3 moment = vec3::Zero();  ///< total aerodynamic moment about the hub centre [N m]
 };
+
+/// Everything that changes while a rotor runs (a value): time, step count, controls, every
+/// blade's state and the wake's. `rotor_solver::state()` copies it out, `restore` puts it back,
+/// and `serialize` (core/archive.hpp) saves it to a restart file and reads it back bit for bit.
+template <class BladeState, class WakeState>
+struct rotor_state {
+  double time = 0;                 ///< [s]
+  long step = 0;                   ///< steps since the start of the run
+  controls control;                ///< the controls flown from now on
+  std::vector<BladeState> blades;  ///< one per blade
+  WakeState wake;                  ///< the wake's state
+  /// Every blade's section loads at `time` (the snapshot the wake advances with) and those of the
+  /// last evaluation inside a step (the circulation solve's first guess at the next stages), so
+  /// that a restored run repeats the uninterrupted one to round-off.
+  std::vector<std::vector<section_load>> loads, warm_start;
+};
+
+/// Saves or restores a rotor_state (core/archive.hpp).
+template <class Ar, class B, class W>
+void serialize(Ar& ar, rotor_state<B, W>& s) {
+  ar("time", s.time);
+  ar("step", s.step);
+  ar("control", s.control);
+  ar("blades", s.blades);
+  ar("wake", s.wake);
+  ar("loads", s.loads);
+  ar("warm_start", s.warm_start);
+}
 
 /// A rotor: N_b identical blades of model Blade in a wake Wake, with sections of airfoil Airfoil,
 /// advanced by Integrator (of the kind the blade model declares). Each step (design.md §3):
@@ -66,6 +92,9 @@ class rotor_solver {
   using wake_type = Wake;
   using airfoil_type = Airfoil;
   using blade_state = typename Blade::state;
+  using wake_state_type = typename Wake::state;
+  /// The whole running state (time, controls, blades, wake).
+  using state_type = rotor_state<blade_state, wake_state_type>;
 
   /// number_of_blades: N_b >= 1, spaced 2 pi / N_b in azimuth (the one source of the count).
   rotor_solver(Blade blade, Wake wake, Airfoil airfoil, Integrator integrator, int number_of_blades,
@@ -84,27 +113,62 @@ class rotor_solver {
     settings_.validate();
     states_.assign(static_cast<std::size_t>(nb_), blade_.initial_state());
     ws_ = blade_.make_workspace(nb_);
+    wake_ws_ = wake_.make_workspace();
     reset(0.0);
   }
 
   /// Restarts at time t [s] from the current blade states (controls may have changed): the wake
-  /// is initialized from the poses without loads, then up to `initial_passes` times from the
-  /// loads the rotor has in it (wake::frozen solves its momentum balance over these passes, see
-  /// frozen::initialize), stopping early when the thrust of two passes agrees to 1e-10.
+  /// starts at the poses (`Wake::initialize`, which may evaluate the rotor's loads in the states
+  /// it tries: wake::frozen solves its momentum balance so), then the loads at t are evaluated.
   void reset(double t) {
     t_ = t;
     step_ = 0;
     coupling_ = {};
     build_snapshot(snap_, t_, /*loads=*/false);
-    wake_.initialize(snap_);
-    double previous = std::numeric_limits<double>::quiet_NaN();
-    for (int pass = 0; pass < settings_.initial_passes; ++pass) {
-      build_snapshot(snap_, t_, true);
-      if (std::abs(snap_.thrust - previous) <= 1e-10 * std::abs(snap_.thrust)) return;
-      previous = snap_.thrust;
-      wake_.initialize(snap_);
-    }
+    auto evaluate = [this](const wake_state_type& trial) -> const rotor_snapshot& {
+      evaluate_loads(snap_, trial);
+      integrate_loads(snap_);
+      return snap_;
+    };
+    wake_.initialize(wake_state_, wake_ws_, snap_, evaluate);
     build_snapshot(snap_, t_, true);
+  }
+
+  /// A copy of the running state (time, step, controls, blades, wake, loads).
+  state_type save_state() const {
+    state_type s{t_, step_, controls_, states_, wake_state_, {}, {}};
+    for (const auto& b : snap_.blades) s.loads.push_back(b.loads);
+    for (const auto& b : stage_.blades) s.warm_start.push_back(b.loads);
+    return s;
+  }
+  /// Continues from a state saved by `save_state()` (or read from a restart file): time, step
+  /// count, controls, blades, wake and loads as they were, so the run continues as the
+  /// uninterrupted one would have (to round-off). Throws parameter_error if the state is of
+  /// another rotor (number of blades or stations, rotor speed).
+  void restore(const state_type& s) {
+    require(s.blades.size() == static_cast<std::size_t>(nb_), "rotor_state.blades",
+            "the state has ", s.blades.size(), " blades, the rotor ", nb_);
+    require_finite(s.time, "rotor_state.time");
+    require(s.step >= 0, "rotor_state.step", "must be >= 0, got ", s.step);
+    require(s.loads.size() == s.blades.size() &&
+                (s.warm_start.empty() || s.warm_start.size() == s.blades.size()),
+            "rotor_state.loads", "needs the loads of every blade");
+    set_controls(s.control);
+    t_ = s.time;
+    step_ = s.step;
+    states_ = s.blades;
+    wake_state_ = s.wake;
+    coupling_ = {};
+    build_snapshot(snap_, t_, /*loads=*/false);
+    for (std::size_t k = 0; k < snap_.blades.size(); ++k) {
+      require(s.loads[k].size() == snap_.blades[k].poses.size(), "rotor_state.loads",
+              "blade ", k + 1, " has ", s.loads[k].size(), " stations in the state, ",
+              snap_.blades[k].poses.size(), " in the rotor");
+      snap_.blades[k].loads = s.loads[k];
+    }
+    integrate_loads(snap_);
+    stage_.blades.resize(s.warm_start.size());
+    for (std::size_t k = 0; k < s.warm_start.size(); ++k) stage_.blades[k].loads = s.warm_start[k];
   }
 
   /// Advances the rotor by one time step.
@@ -116,7 +180,7 @@ class rotor_solver {
     blade_.advance(std::span<blade_state>(states_), ws_, t_, dt, drive, loads, integrator_);
     check_observables(step_ + 1, t_ + dt);
     build_snapshot(end_, t_ + dt, /*loads=*/false);
-    wake_.advance(dt, snap_, end_);
+    wake_.advance(wake_state_, wake_ws_, dt, snap_, end_);
     t_ += dt;
     ++step_;
     // the start's circulation is the fixed point's first guess at the new time
@@ -141,12 +205,14 @@ class rotor_solver {
   void set_states(const blade_state& s) {
     for (auto& x : states_) x = s;
   }
-  const std::vector<blade_state>& states() const noexcept { return states_; }
+  const std::vector<blade_state>& blade_states() const noexcept { return states_; }
   /// Observables of blade k (Blade::observables: names, kinds and limits).
   auto observe(int k) const { return blade_.observe(state(k)); }
   const Blade& blade() const noexcept { return blade_; }
+  /// The wake model (immutable parameters).
   const Wake& wake() const noexcept { return wake_; }
-  Wake& wake() noexcept { return wake_; }
+  /// The wake's state at the current time (e.g. the particles of a free wake).
+  const wake_state_type& wake_state() const noexcept { return wake_state_; }
   const Airfoil& airfoil() const noexcept { return airfoil_; }
   const controls& control() const noexcept { return controls_; }
   /// Changes the controls from now on (e.g. by a trim loop).
@@ -181,7 +247,8 @@ class rotor_solver {
 
  private:
   // Every blade's observables finite and within their limits (Blade::observables), else a
-  // divergence_error naming the blade, the observable and the revolution.
+  // divergence_error naming the blade, the observable and the revolution, with what can cause it
+  // (the blade model's `divergence_hint`, when it has one).
   void check_observables(long step, double t) const {
     for (int k = 0; k < nb_; ++k) {
       const auto v = blade_.observe(states_[static_cast<std::size_t>(k)]);
@@ -191,14 +258,16 @@ class rotor_solver {
         const double shown = info.angle ? rad_to_deg(v[i]) : v[i];
         const double limit = info.angle ? rad_to_deg(info.limit) : info.limit;
         const char* unit = info.angle ? " deg" : " R";
+        std::string hint = "unstable settings (time step, coupling), or loads the blade cannot carry";
+        if constexpr (requires { std::string_view(Blade::divergence_hint); })
+          hint = std::string(Blade::divergence_hint) + "; " + hint;
         throw divergence_error(
             "rotor_solver: blade " + std::to_string(k + 1) + " " + info.name + " = " +
             azimuth::detail::fmt(shown) + unit + " is beyond the limit of +-" +
             azimuth::detail::fmt(limit) + unit + " in revolution " +
             std::to_string(step / settings_.steps_per_revolution + 1) + " (step " +
             std::to_string(step) + ", t = " + azimuth::detail::fmt(t) +
-            " s): the motion runs away (missing damper or spring, locked degree, or unstable "
-            "settings)");
+            " s): the motion runs away. Possible causes: " + hint);
       }
     }
   }
@@ -221,7 +290,7 @@ class rotor_solver {
       if (b.loads.size() != b.poses.size()) b.loads = snap_.blades[k].loads;
       b.loads.resize(b.poses.size());
     }
-    evaluate_loads(stage_);
+    evaluate_loads(stage_, wake_state_);
     for (std::size_t k = 0; k < poses.size(); ++k) out[k] = stage_.blades[k].loads;
   }
 
@@ -271,13 +340,13 @@ class rotor_solver {
 
   // Loads of the snapshot (poses set) and the integrated rotor loads of the current time.
   void evaluate(rotor_snapshot& s) {
-    evaluate_loads(s);
+    evaluate_loads(s, wake_state_);
     integrate_loads(s);
   }
 
-  void evaluate_loads(rotor_snapshot& s) {
-    evaluate_section_loads(wake_, s, airfoil_, flight_.speed_of_sound, settings_.aero,
-                           settings_.coupling, coupling_, loads_ws_);
+  void evaluate_loads(rotor_snapshot& s, const wake_state_type& w) {
+    evaluate_section_loads(wake_, w, wake_ws_, s, airfoil_, flight_.speed_of_sound,
+                           settings_.aero, settings_.coupling, coupling_, loads_ws_);
   }
 
   void integrate_loads(rotor_snapshot& s) {
@@ -305,6 +374,8 @@ class rotor_solver {
   solver_settings settings_;
   std::vector<blade_state> states_;
   typename Blade::workspace ws_;
+  wake_state_type wake_state_{};
+  typename Wake::workspace wake_ws_;
   double t_ = 0;
   long step_ = 0;
   rotor_snapshot snap_;   // at t_: poses, loads, thrust (what observers see)

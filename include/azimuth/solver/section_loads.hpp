@@ -51,6 +51,16 @@ struct coupling_report {
   int max_iterations = 0;   ///< most iterations one evaluation needed
   double max_residual = 0;  ///< largest final max |dGamma| / max |Gamma| of an evaluation
   long unconverged = 0;     ///< evaluations that hit coupling_settings::iterations
+
+  /// Adds one evaluation that took `iter` iterations and ended at relative residual `residual`
+  /// (unconverged when above `tolerance`).
+  void add(int iter, double residual, double tolerance) {
+    ++evaluations;
+    iterations += iter;
+    max_iterations = std::max(max_iterations, iter);
+    max_residual = std::max(max_residual, residual);
+    if (residual > tolerance) ++unconverged;
+  }
 };
 
 /// Scratch of `evaluate_section_loads` (reused, no allocation once sized).
@@ -67,13 +77,14 @@ namespace detail {
 /// Jacobian I - D A uses the sections' dGamma/du by central differences; each step is halved
 /// until the largest residual decreases (at most 8 times: stall makes G strongly nonlinear).
 template <class Wake, class LoadAt>
-void solve_circulation_newton(const Wake& wake, rotor_snapshot& s, const coupling_settings& cs,
-                              coupling_report& report, section_loads_workspace& ws,
-                              LoadAt&& load_at) {
+void solve_circulation_newton(const Wake& wake, const typename Wake::state& wst,
+                              typename Wake::workspace& wws, rotor_snapshot& s,
+                              const coupling_settings& cs, coupling_report& report,
+                              section_loads_workspace& ws, LoadAt&& load_at) {
   const std::size_t m = ws.points.size();
   const auto mi = static_cast<Eigen::Index>(m);
   const std::span<const vec3> pts(ws.points);
-  wake.bound_influence(s, pts, ws.influence, ws.offset);
+  wake.bound_influence(wst, wws, s, pts, ws.influence, ws.offset);
   std::vector<const section_pose*> pose(m);
   std::vector<section_load*> load(m);
   ws.gamma.resize(mi);
@@ -150,22 +161,20 @@ void solve_circulation_newton(const Wake& wake, rotor_snapshot& s, const couplin
     *load[j] = ws.trial[j];
     load[j]->induced = ws.induced[j];
   }
-  const double residual = scale > 0 ? worst / scale : 0.0;
-  ++report.evaluations;
-  report.iterations += iterations;
-  report.max_iterations = std::max(report.max_iterations, iterations);
-  report.max_residual = std::max(report.max_residual, residual);
-  if (residual > cs.tolerance) ++report.unconverged;
+  report.add(iterations, scale > 0 ? worst / scale : 0.0, cs.tolerance);
 }
 }  // namespace detail
 
 /// Fills s.blades[k].loads for the poses in s (air density s.density, free stream s.freestream,
-/// hub frame H): one wake evaluation over all stations, then the strip aerodynamics.
+/// hub frame H) with the wake in state `wst` (scratch `wws`): one wake evaluation over all
+/// stations, then the strip aerodynamics.
 /// Circulation-coupled wakes: one `free_velocity` call, then `bound_velocity` and the strip loads
 /// iterated to the relaxed fixed point on Gamma, starting from the Gamma in s (the first
 /// iterate is not relaxed). Each load's `induced` is the velocity it was computed with.
 template <wake::wake_model Wake, airfoil::section_airfoil_model Airfoil>
-void evaluate_section_loads(const Wake& wake, rotor_snapshot& s, const Airfoil& airfoil,
+void evaluate_section_loads(const Wake& wake, const typename Wake::state& wst,
+                            typename Wake::workspace& wws, rotor_snapshot& s,
+                            const Airfoil& airfoil,
                             double speed_of_sound, const aero::blade_element_options& aero_opt,
                             const coupling_settings& cs, coupling_report& report,
                             section_loads_workspace& ws) {
@@ -186,7 +195,7 @@ void evaluate_section_loads(const Wake& wake, rotor_snapshot& s, const Airfoil& 
     return l;
   };
   if constexpr (!Wake::circulation_coupled) {
-    wake.induced_velocity(s, pts, std::span<vec3>(ws.induced));
+    wake.induced_velocity(wst, wws, s, pts, std::span<vec3>(ws.induced));
     std::size_t j = 0;
     for (auto& b : s.blades)
       for (std::size_t i = 0; i < b.poses.size(); ++i, ++j)
@@ -196,10 +205,10 @@ void evaluate_section_loads(const Wake& wake, rotor_snapshot& s, const Airfoil& 
                   "a circulation-coupled wake must offer free_velocity and bound_velocity");
     ws.free.resize(m);
     ws.bound.resize(m);
-    wake.free_velocity(s, pts, std::span<vec3>(ws.free));
+    wake.free_velocity(wst, wws, s, pts, std::span<vec3>(ws.free));
     if constexpr (wake::linear_bound_wake<Wake>) {
       if (cs.method == coupling_method::automatic) {
-        detail::solve_circulation_newton(wake, s, cs, report, ws, load_at);
+        detail::solve_circulation_newton(wake, wst, wws, s, cs, report, ws, load_at);
         return;
       }
     }
@@ -207,7 +216,7 @@ void evaluate_section_loads(const Wake& wake, rotor_snapshot& s, const Airfoil& 
     double residual = 0;
     for (int it = 0; it < cs.iterations; ++it) {
       iterations = it + 1;
-      wake.bound_velocity(s, pts, std::span<vec3>(ws.bound));
+      wake.bound_velocity(wst, wws, s, pts, std::span<vec3>(ws.bound));
       double change = 0, scale = 0;
       std::size_t j = 0;
       for (auto& b : s.blades)
@@ -222,11 +231,7 @@ void evaluate_section_loads(const Wake& wake, rotor_snapshot& s, const Airfoil& 
       residual = scale > 0 ? change / scale : 0.0;
       if (change <= cs.tolerance * scale) break;
     }
-    ++report.evaluations;
-    report.iterations += iterations;
-    report.max_iterations = std::max(report.max_iterations, iterations);
-    report.max_residual = std::max(report.max_residual, residual);
-    if (residual > cs.tolerance) ++report.unconverged;
+    report.add(iterations, residual, cs.tolerance);
   }
 }
 

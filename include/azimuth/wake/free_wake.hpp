@@ -8,6 +8,8 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <tuple>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -20,6 +22,28 @@
 #include "azimuth/wake/vortex_particles/particle_field.hpp"
 
 namespace azimuth::wake {
+
+/// Smallest removal distance, in rotor radii, of a free wake that removes particles
+/// (vortex_particles_params::removal_distance > 0). Removing the wake at a distance d from the
+/// hub keeps, of a hovering rotor's tip-vortex cylinder (radius R, below the disc), the part down
+/// to sqrt(d^2 - R^2), which induces 1 - sqrt(d^2 - R^2) / d less inflow at the disc centre
+/// than the whole cylinder: 25 % less at d = 1.5 R, 13 % at 2 R, 6 % at 3 R, and everything
+/// inside d = R (the particles die before they leave the disc: the rotor then sees almost no
+/// inflow and reports a figure of merit above 1).
+inline constexpr double min_removal_radii = 1.5;
+
+/// Why a removal distance of `radii` rotor radii is too small (the message of the bound).
+inline std::string removal_bound_reason(double radii) {
+  const double missing = radii > 1 ? 1 - std::sqrt(radii * radii - 1) / radii : 1.0;
+  return "particles removed within " + azimuth::detail::fmt(radii) +
+         " R of the hub take with them the wake that induces the inflow: of a hovering rotor's "
+         "tip-vortex cylinder they leave " +
+         (radii > 1 ? "the part that induces " + azimuth::detail::fmt(100 * (1 - missing)) +
+                          " % of the inflow at the disc centre"
+                    : std::string("nothing below the disc")) +
+         "; give at least " + azimuth::detail::fmt(min_removal_radii) +
+         " R (0: never remove)";
+}
 
 /// Parameters of the free vortex particle wake (docs/free_wake.md).
 struct vortex_particles_params {
@@ -94,6 +118,57 @@ struct tip_particle {
   long shed_step = 0;            ///< wake step at which it was shed (0-based)
 };
 
+/// The near wake of one blade in a free vortex particle wake (part of its state).
+struct blade_wake {
+  std::vector<vec3> back;     ///< back line, N + 1 nodes [m], H
+  std::vector<double> gamma;  ///< circulation of the last released row, N strips [m^2/s]
+  std::vector<double> core;   ///< core of the last released row at each edge node, N + 1 [m]
+  /// (particle id, wake step) of every particle shed at the tip
+  std::vector<std::pair<std::uint64_t, long>> tip_ids;
+};
+
+/// Saves or restores a blade_wake (core/archive.hpp).
+template <class Ar>
+void serialize(Ar& ar, blade_wake& b) {
+  ar("back", b.back);
+  ar("gamma", b.gamma);
+  ar("core", b.core);
+  std::vector<std::uint64_t> ids(b.tip_ids.size());
+  std::vector<long> steps(b.tip_ids.size());
+  for (std::size_t i = 0; i < b.tip_ids.size(); ++i) std::tie(ids[i], steps[i]) = b.tip_ids[i];
+  ar("tip_ids", ids);
+  ar("tip_steps", steps);
+  if (ids.size() != steps.size()) throw parameter_error("blade_wake.tip_ids", "length mismatch");
+  b.tip_ids.resize(ids.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) b.tip_ids[i] = {ids[i], steps[i]};
+}
+
+/// What a free vortex particle wake carries from step to step (its `state`, a value): the
+/// particles, their dynamics' history, every blade's near wake, the step count and the strength
+/// and core references of the runaway guard.
+template <class S>
+struct vortex_particles_state {
+  vpm::particle_field<S> field;    ///< the shed wake, H frame
+  vpm::field_history history;      ///< time, counters and AB2 history of the field's dynamics
+  std::vector<blade_wake> blades;  ///< near wake of each blade
+  long steps = 0;                  ///< steps advanced since initialize
+  bool active = false;             ///< the wake has started (start_step reached)
+  double max_shed_strength = 0;    ///< largest |alpha| ever shed [m^3/s]
+  double max_shed_core = 0;        ///< largest core ever shed [m]
+};
+
+/// Saves or restores a vortex_particles_state (core/archive.hpp).
+template <class Ar, class S>
+void serialize(Ar& ar, vortex_particles_state<S>& s) {
+  ar("field", s.field);
+  ar("history", s.history);
+  ar("blades", s.blades);
+  ar("steps", s.steps);
+  ar("active", s.active);
+  ar("max_shed_strength", s.max_shed_strength);
+  ar("max_shed_core", s.max_shed_core);
+}
+
 /// The free vortex particle wake (a circulation-coupled wake_model, hub frame H).
 ///
 /// Each blade is a lifting line of N strips (lifting_line: quarter-chord edge nodes and
@@ -105,14 +180,19 @@ struct tip_particle {
 /// swept between B and the trailing edge at the step's start is released as particles at the
 /// edge nodes (trailing vorticity (Gamma_{j-1} - Gamma_j) along the sweep, plus half of the shed
 /// vorticity (Gamma_back,i - Gamma_i) of each neighbouring strip), particles_per_step sub-rows,
-/// cores sigma = overlap x local spacing; then the field moves (vpm::field_integrator: self
-/// induction by the SIMD kernel, stretching, the blades' bound vortices and attached legs as
-/// external velocity) and the new back line is the old trailing edge convected with it.
-/// Stations see (free_velocity) the particles, and (bound_velocity) all blades' bound vortices,
-/// trailing legs and shed filaments, except their own bound segment (zero on its own line).
-/// The total vorticity of particles plus filaments is zero at all times (total_vorticity).
-template <class Kernel = vpm::winckelmans_leonard, class S = float,
+/// cores sigma = overlap x local spacing; then the field moves (vpm::field_dynamics: self
+/// induction by the SIMD kernel, stretching, the blades' bound vortices and attached legs and the
+/// free stream as external velocity) and the new back line is the old trailing edge convected
+/// with it. Stations see (free_velocity) the particles, and (bound_velocity) all blades' bound
+/// vortices, trailing legs and shed filaments, except their own bound segment (zero on its own
+/// line). The total vorticity of particles plus filaments is zero at all times (total_vorticity).
+///
+/// The policy object is the immutable model (parameters, kernel, the evaluator's settings); the
+/// particles and near wakes are the `state` (vortex_particles_state<S>), scratch and the
+/// evaluators' buffers the `workspace`, so evaluations are reentrant with distinct workspaces.
+template <vpm::regularization Kernel = vpm::winckelmans_leonard, class S = float,
           vpm::induction_evaluator Evaluator = vpm::tree_evaluator>
+requires std::is_same_v<S, float> || std::is_same_v<S, double>
 class vortex_particles {
  public:
   static constexpr bool circulation_coupled = true;
@@ -120,71 +200,105 @@ class vortex_particles {
   using scalar = S;
   using evaluator_type = Evaluator;
   using field_type = vpm::particle_field<S>;
+  using dynamics_type = vpm::field_dynamics<Kernel, S, Evaluator>;
+  using state = vortex_particles_state<S>;
+
+  /// Scratch of evaluations and steps: the field dynamics' workspace (with its evaluator), the
+  /// stations' evaluator and its point buffers, lifting lines and source arrays.
+  struct workspace {
+    typename dynamics_type::workspace dynamics;
+    Evaluator stations{};  ///< the evaluator of the station evaluations (its own buffers)
+    vpm::point_workspace<S, typename Evaluator::template output<S>> points;
+    std::vector<vpm::lifting_line> line_s, line_e;
+    vpm::lifting_line line;
+    std::vector<double> gam, prev;
+    std::vector<vec3> extra;
+    struct source_arrays {
+      vpm::aligned_vector<S> x, y, z, ax, ay, az, sigma;
+      void clear() {
+        for (auto* a : {&x, &y, &z, &ax, &ay, &az, &sigma}) a->clear();
+      }
+      vpm::source_view<S> view() const {
+        return {x.data(),  y.data(),  z.data(),     ax.data(),
+                ay.data(), az.data(), sigma.data(), x.size()};
+      }
+    } src;
+    struct output_arrays {
+      vpm::aligned_vector<S> u, v, w;
+      std::array<vpm::aligned_vector<S>, 9> g;
+      void resize(std::size_t n, bool grad) {
+        for (auto* a : {&u, &v, &w}) a->resize(n);
+        for (auto& a : g) a.resize(grad ? n : 0);
+      }
+    } out;
+  };
 
   vortex_particles() : vortex_particles(vortex_particles_params{}) {}
   /// Validated parameters (throws parameter_error) and the evaluator of the particle sums (the
-  /// treecode above its crossover by default, vpm::simd_evaluator for the direct sum).
+  /// treecode above its crossover by default; crossover = tree_evaluator::never_tree, or
+  /// vpm::simd_evaluator, for the direct sum).
   explicit vortex_particles(vortex_particles_params p, Evaluator ev = {})
-      : p_(std::move(p)), ev_(std::move(ev)) {
-    p_.validate();
-  }
-  /// The evaluator of the particle sums.
+      : p_(validated(std::move(p))), ev_(ev), dyn_(dynamics_params(p_), std::move(ev)) {}
+  /// The evaluator of the particle sums (its settings).
   const Evaluator& evaluator() const noexcept { return ev_; }
-
   const vortex_particles_params& params() const noexcept { return p_; }
-  /// The particles (shed wake), H frame.
-  const field_type& field() const noexcept { return field_; }
-  /// Steps advanced since initialize (shedding steps once the wake started).
-  long steps() const noexcept { return steps_; }
-  /// True once the wake has started (start_step reached).
-  bool active() const noexcept { return active_; }
+
+  /// Scratch for this wake.
+  workspace make_workspace() const {
+    workspace ws;
+    ws.dynamics = dyn_.make_workspace();
+    ws.stations = ev_;
+    return ws;
+  }
+
   /// Back line of blade k (the last release line, convected) [m], N + 1 nodes.
-  const std::vector<vec3>& back_line(int k) const { return blades_.at(k).back; }
+  static const std::vector<vec3>& back_line(const state& st, int k) {
+    return st.blades.at(static_cast<std::size_t>(k)).back;
+  }
 
   /// Starts an empty wake at the snapshot (impulsive start: the first step sheds the starting
-  /// vortex -Gamma at the trailing edge).
-  void initialize(const rotor_snapshot& s) {
-    p_.validate();
-    field_.clear();
-    steps_ = 0;
-    max_shed_strength_ = max_shed_core_ = 0;
-    blades_.assign(s.blades.size(), blade_wake{});
-    auto dyn = p_.dynamics;
-    dyn.freestream = s.freestream;
-    dyn.max_strength_growth = 0;  // replaced by this wake's own guard
-    integ_.emplace(dyn, ev_);
-    activate(s, p_.start_step == 0);
+  /// vortex -Gamma at the trailing edge). The wake starts empty, so the rotor's loads are not
+  /// needed (`evaluate` is not called).
+  template <class Evaluate>
+  void initialize(state& st, workspace&, const rotor_snapshot& s, Evaluate&&) const {
+    if (p_.removal_distance > 0 && s.radius > 0)
+      require(p_.removal_distance >= min_removal_radii * s.radius,
+              "vortex_particles_params.removal_distance",
+              removal_bound_reason(p_.removal_distance / s.radius));
+    st = state{};
+    st.blades.assign(s.blades.size(), blade_wake{});
+    activate(st, s, p_.start_step == 0);
   }
 
   /// Velocity [m/s] of the particles at the points [m] (H); zero before the wake started.
-  void free_velocity(const rotor_snapshot&, std::span<const vec3> points,
-                     std::span<vec3> out) const {
+  void free_velocity(const state& st, workspace& ws, const rotor_snapshot&,
+                     std::span<const vec3> points, std::span<vec3> out) const {
     require(points.size() == out.size(), "vortex_particles.free_velocity.out",
             "needs one velocity per point");
-    if (!active_ || field_.empty()) {
+    if (!st.active || st.field.empty()) {
       for (auto& o : out) o.setZero();
       return;
     }
     vpm::induction_options opt;
     opt.threads = p_.dynamics.induction.threads;
-    vpm::induced_velocity<Kernel>(field_, points, out, point_ws_, station_ev_, opt);
+    vpm::induced_velocity<Kernel>(st.field, points, out, ws.points, ws.stations, opt);
   }
 
   /// Velocity [m/s] at the points [m] (H) of every blade's bound vortices, trailing legs and
   /// shed filament for the poses and circulation of the snapshot; zero before the wake started.
-  void bound_velocity(const rotor_snapshot& s, std::span<const vec3> points,
-                      std::span<vec3> out) const {
+  void bound_velocity(const state& st, workspace& ws, const rotor_snapshot& s,
+                      std::span<const vec3> points, std::span<vec3> out) const {
     require(points.size() == out.size(), "vortex_particles.bound_velocity.out",
             "needs one velocity per point");
     for (auto& o : out) o.setZero();
-    if (!active_) return;
-    require(s.blades.size() == blades_.size(), "rotor_snapshot.blades",
-            "the wake was initialized for ", blades_.size(), " blades, got ", s.blades.size());
+    if (!st.active) return;
+    check_blades(st, s);
     for (std::size_t k = 0; k < s.blades.size(); ++k) {
-      line_.build(s.blades[k].poses);
-      const auto& bw = blades_[k];
+      auto& line = ws.line;
+      line.build(s.blades[k].poses);
+      const auto& bw = st.blades[k];
       const auto& loads = s.blades[k].loads;
-      const std::size_t n = line_.strips();
+      const std::size_t n = line.strips();
       require(loads.size() == n && bw.back.size() == n + 1, "rotor_snapshot.blades", "blade ",
               k + 1, " changed its number of stations");
       for (std::size_t i = 0; i < points.size(); ++i) {
@@ -193,12 +307,12 @@ class vortex_particles {
         for (std::size_t j = 0; j <= n; ++j) {
           const double gl = j > 0 ? loads[j - 1].gamma : 0.0, gr = j < n ? loads[j].gamma : 0.0;
           const double trailing = gl - gr;
-          const double rc = p_.filament_core * line_.spacing[j];
+          const double rc = p_.filament_core * line.spacing[j];
           if (j < n)
-            u += vpm::segment_velocity(x, line_.qc[j], line_.qc[j + 1], gr,
+            u += vpm::segment_velocity(x, line.qc[j], line.qc[j + 1], gr,
                                        p_.filament_core * s.blades[k].poses[j].width);
-          u += vpm::segment_velocity(x, line_.qc[j], line_.te[j], trailing, rc);
-          u += vpm::segment_velocity(x, line_.te[j], bw.back[j], trailing, bw.core[j]);
+          u += vpm::segment_velocity(x, line.qc[j], line.te[j], trailing, rc);
+          u += vpm::segment_velocity(x, line.te[j], bw.back[j], trailing, bw.core[j]);
           if (j < n)
             u += vpm::segment_velocity(x, bw.back[j], bw.back[j + 1], bw.gamma[j] - gr,
                                        0.5 * (bw.core[j] + bw.core[j + 1]));
@@ -212,21 +326,21 @@ class vortex_particles {
   /// n = all stations of the snapshot, blade by blade) the velocity [m/s] at each point per unit
   /// Gamma [m^2/s] of each station, b (3 m) the part of the last shed row's circulation, so that
   /// bound_velocity = b + A Gamma; zero before the wake started.
-  void bound_influence(const rotor_snapshot& s, std::span<const vec3> points, matx& a,
-                       vecx& b) const {
+  void bound_influence(const state& st, workspace& ws, const rotor_snapshot& s,
+                       std::span<const vec3> points, matx& a, vecx& b) const {
     std::size_t n_all = 0;
     for (const auto& bl : s.blades) n_all += bl.poses.size();
     const std::size_t m = points.size();
     a.setZero(static_cast<Eigen::Index>(3 * m), static_cast<Eigen::Index>(n_all));
     b.setZero(static_cast<Eigen::Index>(3 * m));
-    if (!active_) return;
-    require(s.blades.size() == blades_.size(), "rotor_snapshot.blades",
-            "the wake was initialized for ", blades_.size(), " blades, got ", s.blades.size());
+    if (!st.active) return;
+    check_blades(st, s);
     Eigen::Index col0 = 0;
     for (std::size_t k = 0; k < s.blades.size(); ++k) {
-      line_.build(s.blades[k].poses);
-      const auto& bw = blades_[k];
-      const std::size_t n = line_.strips();
+      auto& line = ws.line;
+      line.build(s.blades[k].poses);
+      const auto& bw = st.blades[k];
+      const std::size_t n = line.strips();
       require(bw.back.size() == n + 1, "rotor_snapshot.blades", "blade ", k + 1,
               " changed its number of stations");
       for (std::size_t i = 0; i < m; ++i) {
@@ -234,15 +348,15 @@ class vortex_particles {
         const auto r = static_cast<Eigen::Index>(3 * i);
         for (std::size_t j = 0; j <= n; ++j) {
           const auto jl = col0 + static_cast<Eigen::Index>(j) - 1, jr = jl + 1;
-          const double rc = p_.filament_core * line_.spacing[j];
+          const double rc = p_.filament_core * line.spacing[j];
           // trailing legs at edge j carry Gamma_{j-1} - Gamma_j
-          const vec3 leg = vpm::segment_velocity(x, line_.qc[j], line_.te[j], 1.0, rc) +
-                           vpm::segment_velocity(x, line_.te[j], bw.back[j], 1.0, bw.core[j]);
+          const vec3 leg = vpm::segment_velocity(x, line.qc[j], line.te[j], 1.0, rc) +
+                           vpm::segment_velocity(x, line.te[j], bw.back[j], 1.0, bw.core[j]);
           if (j > 0) a.block<3, 1>(r, jl) += leg;
           if (j < n) {
             a.block<3, 1>(r, jr) -= leg;
             a.block<3, 1>(r, jr) +=
-                vpm::segment_velocity(x, line_.qc[j], line_.qc[j + 1], 1.0,
+                vpm::segment_velocity(x, line.qc[j], line.qc[j + 1], 1.0,
                                       p_.filament_core * s.blades[k].poses[j].width);
             // shed filament at the back line: Gamma_back - Gamma
             const vec3 back = vpm::segment_velocity(x, bw.back[j], bw.back[j + 1], 1.0,
@@ -257,12 +371,12 @@ class vortex_particles {
   }
 
   /// induced_velocity = free_velocity + bound_velocity.
-  void induced_velocity(const rotor_snapshot& s, std::span<const vec3> points,
-                        std::span<vec3> out) const {
-    free_velocity(s, points, out);
-    extra_.resize(points.size());
-    bound_velocity(s, points, std::span<vec3>(extra_));
-    for (std::size_t i = 0; i < out.size(); ++i) out[i] += extra_[i];
+  void induced_velocity(const state& st, workspace& ws, const rotor_snapshot& s,
+                        std::span<const vec3> points, std::span<vec3> out) const {
+    free_velocity(st, ws, s, points, out);
+    ws.extra.resize(points.size());
+    bound_velocity(st, ws, s, points, std::span<vec3>(ws.extra));
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] += ws.extra[i];
   }
 
   /// Moves the wake from start.time to start.time + dt: releases the sheet swept by the
@@ -270,57 +384,60 @@ class vortex_particles {
   /// `start`), then convects and stretches the field with the blades' vortices moving from their
   /// start to their end poses; the start's trailing edges, convected, are the new back lines.
   /// Throws divergence_error naming the step and the particle on a runaway.
-  void advance(double dt, const rotor_snapshot& start, const rotor_snapshot& end) {
+  void advance(state& st, workspace& ws, double dt, const rotor_snapshot& start,
+               const rotor_snapshot& end) const {
     require_positive(dt, "vortex_particles.advance.dt");
-    require(start.blades.size() == blades_.size() && end.blades.size() == blades_.size(),
+    require(start.blades.size() == st.blades.size() && end.blades.size() == st.blades.size(),
             "rotor_snapshot.blades", "the number of blades changed since initialize");
-    const long step = steps_++;
-    if (!active_) {
+    const long step = st.steps++;
+    if (!st.active) {
       // the wake starts at start_step (integer count: never a floating-point time test)
-      if (step + 1 >= p_.start_step) activate(end, true);
+      if (step + 1 >= p_.start_step) activate(st, end, true);
       return;
     }
-    const std::size_t nb = blades_.size();
-    line_s_.resize(nb);
-    line_e_.resize(nb);
+    const std::size_t nb = st.blades.size();
+    ws.line_s.resize(nb);
+    ws.line_e.resize(nb);
     for (std::size_t k = 0; k < nb; ++k) {
-      line_s_[k].build(start.blades[k].poses);
-      line_e_[k].build(end.blades[k].poses);
+      ws.line_s[k].build(start.blades[k].poses);
+      ws.line_e[k].build(end.blades[k].poses);
     }
     const long wake_step = step - p_.start_step;
-    release(start, wake_step);
+    release(st, ws, start, wake_step);
     // the start's trailing edges ride along as tracers: the next back lines
-    const std::size_t tracers = field_.size();
+    const std::size_t tracers = st.field.size();
     for (std::size_t k = 0; k < nb; ++k)
-      for (std::size_t j = 0; j < line_s_[k].te.size(); ++j)
-        field_.add(line_s_[k].te[j], vec3::Zero(), std::max(blades_[k].core[j], 1e-9));
-    convect(dt, start, tracers);
+      for (std::size_t j = 0; j < ws.line_s[k].te.size(); ++j)
+        st.field.add(ws.line_s[k].te[j], vec3::Zero(), std::max(st.blades[k].core[j], 1e-9));
+    convect(st, ws, dt, start, tracers);
     for (std::size_t k = 0, i = tracers; k < nb; ++k) {
-      auto& bw = blades_[k];
+      auto& bw = st.blades[k];
       for (std::size_t j = 0; j < bw.back.size(); ++j, ++i) {
-        bw.back[j] = field_.position(i);
-        field_.remove(i);
+        bw.back[j] = st.field.position(i);
+        st.field.remove(i);
       }
       for (std::size_t i2 = 0; i2 < bw.gamma.size(); ++i2)
         bw.gamma[i2] = start.blades[k].loads[i2].gamma;
     }
     if (p_.removal_distance > 0) {
       const double d2 = sq(p_.removal_distance);
-      field_.remove_if([&](std::size_t i) { return field_.position(i).squaredNorm() > d2; });
+      st.field.remove_if(
+          [&](std::size_t i) { return st.field.position(i).squaredNorm() > d2; });
     }
-    field_.compact();
-    guard(step);
+    st.field.compact();
+    guard(st, step);
   }
 
   /// Tip-vortex particles of blade k still in the field, oldest first.
-  std::vector<tip_particle> tip_vortex(int k) const {
+  static std::vector<tip_particle> tip_vortex(const state& st, int k) {
     std::vector<tip_particle> out;
-    const auto& ids = blades_.at(static_cast<std::size_t>(k)).tip_ids;
+    const auto& field = st.field;
+    const auto& ids = st.blades.at(static_cast<std::size_t>(k)).tip_ids;
     std::size_t i = 0;
     for (std::size_t t = 0; t < ids.size(); ++t) {
-      while (i < field_.size() && field_.id(i) < ids[t].first) ++i;
-      if (i < field_.size() && field_.id(i) == ids[t].first)
-        out.push_back({field_.position(i), field_.age(i), ids[t].second});
+      while (i < field.size() && field.id(i) < ids[t].first) ++i;
+      if (i < field.size() && field.id(i) == ids[t].first)
+        out.push_back({field.position(i), field.age(i), ids[t].second});
     }
     return out;
   }
@@ -328,19 +445,20 @@ class vortex_particles {
   /// Total vorticity [m^3/s] of the particles plus every blade's bound vortices, trailing legs
   /// and shed filaments for the snapshot's poses and circulation (zero for an inviscid wake
   /// that lost no particle).
-  vec3 total_vorticity(const rotor_snapshot& s) const {
-    vec3 w = vpm::diagnose(field_).total_vorticity;
-    if (!active_) return w;
-    for (std::size_t k = 0; k < s.blades.size() && k < blades_.size(); ++k) {
-      line_.build(s.blades[k].poses);
+  static vec3 total_vorticity(const state& st, const rotor_snapshot& s) {
+    vec3 w = vpm::diagnose(st.field).total_vorticity;
+    if (!st.active) return w;
+    vpm::lifting_line line;
+    for (std::size_t k = 0; k < s.blades.size() && k < st.blades.size(); ++k) {
+      line.build(s.blades[k].poses);
       const auto& loads = s.blades[k].loads;
-      const auto& bw = blades_[k];
-      const std::size_t n = line_.strips();
+      const auto& bw = st.blades[k];
+      const std::size_t n = line.strips();
       for (std::size_t j = 0; j <= n; ++j) {
         const double gl = j > 0 ? loads[j - 1].gamma : 0.0, gr = j < n ? loads[j].gamma : 0.0;
-        w += (gl - gr) * (bw.back[j] - line_.qc[j]);
+        w += (gl - gr) * (bw.back[j] - line.qc[j]);
         if (j < n) {
-          w += gr * (line_.qc[j + 1] - line_.qc[j]);
+          w += gr * (line.qc[j + 1] - line.qc[j]);
           w += (bw.gamma[j] - gr) * (bw.back[j + 1] - bw.back[j]);
         }
       }
@@ -349,20 +467,31 @@ class vortex_particles {
   }
 
  private:
-  struct blade_wake {
-    std::vector<vec3> back;     // back line, N + 1 nodes
-    std::vector<double> gamma;  // circulation of the last released row, N strips
-    std::vector<double> core;   // core of the last released row at each edge node, N + 1
-    std::vector<std::pair<std::uint64_t, long>> tip_ids;  // (particle id, wake step) at the tip
-  };
+  static vortex_particles_params validated(vortex_particles_params p) {
+    p.validate();
+    return p;
+  }
+  // The field dynamics of the wake: the free stream enters with the blades' vortices as external
+  // velocity (it is the snapshot's), and the strength guard is this wake's own.
+  static vpm::field_dynamics_params dynamics_params(const vortex_particles_params& p) {
+    auto d = p.dynamics;
+    d.freestream = vec3::Zero();
+    d.max_strength_growth = 0;  // replaced by this wake's own guard
+    return d;
+  }
 
-  void activate(const rotor_snapshot& s, bool on) {
-    active_ = on;
+  void check_blades(const state& st, const rotor_snapshot& s) const {
+    require(s.blades.size() == st.blades.size(), "rotor_snapshot.blades",
+            "the wake was initialized for ", st.blades.size(), " blades, got ", s.blades.size());
+  }
+
+  void activate(state& st, const rotor_snapshot& s, bool on) const {
+    st.active = on;
     if (!on) return;
-    for (std::size_t k = 0; k < blades_.size(); ++k) {
+    for (std::size_t k = 0; k < st.blades.size(); ++k) {
       vpm::lifting_line l;
       l.build(s.blades[k].poses);
-      auto& bw = blades_[k];
+      auto& bw = st.blades[k];
       bw.back = l.te;  // impulsive start: the first release sheds the starting vortex
       bw.gamma.assign(l.strips(), 0.0);
       bw.core.resize(l.te.size());
@@ -372,43 +501,45 @@ class vortex_particles {
   }
 
   // Releases the sheet between the back lines and the start's trailing edges as particles.
-  void release(const rotor_snapshot& start, long wake_step) {
+  void release(state& st, workspace& ws, const rotor_snapshot& start, long wake_step) const {
     const int p = p_.particles_per_step;
     const bool cut = wake_step < p_.inboard_cutoff_steps && p_.inboard_cutoff_radius > 0;
-    for (std::size_t k = 0; k < blades_.size(); ++k) {
-      auto& bw = blades_[k];
-      const auto& ls = line_s_[k];
+    for (std::size_t k = 0; k < st.blades.size(); ++k) {
+      auto& bw = st.blades[k];
+      const auto& ls = ws.line_s[k];
       const auto& loads = start.blades[k].loads;
       const std::size_t n = ls.strips();
-      gam_.resize(n);
-      prev_.assign(bw.gamma.begin(), bw.gamma.end());
+      auto& gam = ws.gam;
+      auto& prev = ws.prev;
+      gam.resize(n);
+      prev.assign(bw.gamma.begin(), bw.gamma.end());
       for (std::size_t j = 0; j <= n; ++j)
         bw.core[j] = p_.overlap * std::max((ls.te[j] - bw.back[j]).norm() / p, ls.spacing[j]);
       for (int m = 0; m < p; ++m) {
         const double f0 = double(m) / p, f1 = double(m + 1) / p;
         // circulation of sub-row m, linear in time between the last release and now
         for (std::size_t i = 0; i < n; ++i)
-          gam_[i] = bw.gamma[i] + f1 * (loads[i].gamma - bw.gamma[i]);
+          gam[i] = bw.gamma[i] + f1 * (loads[i].gamma - bw.gamma[i]);
         for (std::size_t j = 0; j <= n; ++j) {
           const vec3 a = bw.back[j] + f0 * (ls.te[j] - bw.back[j]);  // older line
           const vec3 b = bw.back[j] + f1 * (ls.te[j] - bw.back[j]);  // newer line
-          const double gl = j > 0 ? gam_[j - 1] : 0.0, gr = j < n ? gam_[j] : 0.0;
+          const double gl = j > 0 ? gam[j - 1] : 0.0, gr = j < n ? gam[j] : 0.0;
           vec3 alpha = (gl - gr) * (a - b);  // trailing vorticity along the sweep (aft)
           // shed vorticity on the older line of this sub-row, half to each end node
           auto shed = [&](std::size_t i) -> vec3 {
             const vec3 ai = bw.back[i] + f0 * (ls.te[i] - bw.back[i]);
             const vec3 bi = bw.back[i + 1] + f0 * (ls.te[i + 1] - bw.back[i + 1]);
-            return (prev_[i] - gam_[i]) * (bi - ai);
+            return (prev[i] - gam[i]) * (bi - ai);
           };
           if (j > 0) alpha += 0.5 * shed(j - 1);
           if (j < n) alpha += 0.5 * shed(j);
           if (cut && ls.radius[j] < p_.inboard_cutoff_radius) continue;
-          const std::size_t idx = field_.add(0.5 * (a + b), alpha, bw.core[j]);
-          max_shed_strength_ = std::max(max_shed_strength_, alpha.norm());
-          max_shed_core_ = std::max(max_shed_core_, bw.core[j]);
-          if (j == n) bw.tip_ids.emplace_back(field_.id(idx), wake_step);
+          const std::size_t idx = st.field.add(0.5 * (a + b), alpha, bw.core[j]);
+          st.max_shed_strength = std::max(st.max_shed_strength, alpha.norm());
+          st.max_shed_core = std::max(st.max_shed_core, bw.core[j]);
+          if (j == n) bw.tip_ids.emplace_back(st.field.id(idx), wake_step);
         }
-        prev_ = gam_;
+        prev = gam;
       }
     }
   }
@@ -416,136 +547,108 @@ class vortex_particles {
   // Sources standing for every blade's bound vortices and trailing legs at fraction f of the
   // step (positions interpolated between the start and end lifting lines; legs end at the
   // tracers, the start's trailing edges being convected).
-  void blade_sources(double f, const rotor_snapshot& start, const vpm::target_view<S>& tgt,
-                     std::size_t tracers) {
-    src_.clear();
+  void blade_sources(const state& st, workspace& ws, double f, const rotor_snapshot& start,
+                     const vpm::target_view<S>& tgt, std::size_t tracers) const {
+    ws.src.clear();
     std::size_t ti = tracers;
-    for (std::size_t k = 0; k < blades_.size(); ++k) {
-      const auto& ls = line_s_[k];
-      const auto& le = line_e_[k];
+    for (std::size_t k = 0; k < st.blades.size(); ++k) {
+      const auto& ls = ws.line_s[k];
+      const auto& le = ws.line_e[k];
       const auto& loads = start.blades[k].loads;
-      const auto& bw = blades_[k];
+      const auto& bw = st.blades[k];
       const std::size_t n = ls.strips();
       for (std::size_t j = 0; j <= n; ++j, ++ti) {
         const vec3 qc = (1 - f) * ls.qc[j] + f * le.qc[j];
         const vec3 te = (1 - f) * ls.te[j] + f * le.te[j];
         const vec3 tr(double(tgt.x[ti]), double(tgt.y[ti]), double(tgt.z[ti]));
         const double gl = j > 0 ? loads[j - 1].gamma : 0.0, gr = j < n ? loads[j].gamma : 0.0;
-        add_source(0.5 * (qc + te), (gl - gr) * (te - qc), bw.core[j]);
-        add_source(0.5 * (te + tr), (gl - gr) * (tr - te), bw.core[j]);
+        add_source(ws, 0.5 * (qc + te), (gl - gr) * (te - qc), bw.core[j]);
+        add_source(ws, 0.5 * (te + tr), (gl - gr) * (tr - te), bw.core[j]);
         if (j < n) {
           const vec3 qc1 = (1 - f) * ls.qc[j + 1] + f * le.qc[j + 1];
-          add_source(0.5 * (qc + qc1), gr * (qc1 - qc), 0.5 * (bw.core[j] + bw.core[j + 1]));
+          add_source(ws, 0.5 * (qc + qc1), gr * (qc1 - qc), 0.5 * (bw.core[j] + bw.core[j + 1]));
         }
       }
     }
   }
 
-  void add_source(const vec3& x, const vec3& a, double sigma) {
-    src_.x.push_back(S(x[0]));
-    src_.y.push_back(S(x[1]));
-    src_.z.push_back(S(x[2]));
-    src_.ax.push_back(S(a[0]));
-    src_.ay.push_back(S(a[1]));
-    src_.az.push_back(S(a[2]));
-    src_.sigma.push_back(S(sigma));
+  static void add_source(workspace& ws, const vec3& x, const vec3& a, double sigma) {
+    ws.src.x.push_back(S(x[0]));
+    ws.src.y.push_back(S(x[1]));
+    ws.src.z.push_back(S(x[2]));
+    ws.src.ax.push_back(S(a[0]));
+    ws.src.ay.push_back(S(a[1]));
+    ws.src.az.push_back(S(a[2]));
+    ws.src.sigma.push_back(S(sigma));
   }
 
   // Moves the field by dt; tracers: index of the first tracer (the start's trailing edges).
-  void convect(double dt, const rotor_snapshot& start, std::size_t tracers) {
+  void convect(state& st, workspace& ws, double dt, const rotor_snapshot& start,
+               std::size_t tracers) const {
     const double t0 = start.time;
+    const vec3 fs = start.freestream;
     auto ext = [&](const vpm::target_view<S>& tgt, double t, vpm::induced_view<double> add) {
       const double f = std::clamp((t - t0) / dt, 0.0, 1.0);
-      blade_sources(f, start, tgt, tracers);
+      blade_sources(st, ws, f, start, tgt, tracers);
       const bool grad = add.has_gradient();
-      out_.resize(tgt.n, grad);
+      ws.out.resize(tgt.n, grad);
       vpm::induced_view<S> iv;
-      iv.u = out_.u.data();
-      iv.v = out_.v.data();
-      iv.w = out_.w.data();
+      iv.u = ws.out.u.data();
+      iv.v = ws.out.v.data();
+      iv.w = ws.out.w.data();
       if (grad)
-        for (int q = 0; q < 9; ++q) iv.grad[q] = out_.g[q].data();
+        for (int q = 0; q < 9; ++q) iv.grad[q] = ws.out.g[q].data();
       vpm::induction_options opt;
       opt.threads = p_.dynamics.induction.threads;
-      vpm::simd_evaluator::induce<Kernel, S>(src_.view(), tgt, iv, opt);
+      vpm::simd_evaluator::induce<Kernel, S>(ws.src.view(), tgt, iv, opt);
+      // the free stream first, then the blades' vortices: the sum of the field dynamics' free
+      // stream, external and induced velocities in the order they are added
       for (std::size_t i = 0; i < tgt.n; ++i) {
-        add.u[i] += double(out_.u[i]);
-        add.v[i] += double(out_.v[i]);
-        add.w[i] += double(out_.w[i]);
+        add.u[i] += fs[0] + double(ws.out.u[i]);
+        add.v[i] += fs[1] + double(ws.out.v[i]);
+        add.w[i] += fs[2] + double(ws.out.w[i]);
       }
       if (grad)
         for (int q = 0; q < 9; ++q)
-          for (std::size_t i = 0; i < tgt.n; ++i) add.grad[q][i] += double(out_.g[q][i]);
+          for (std::size_t i = 0; i < tgt.n; ++i) add.grad[q][i] += double(ws.out.g[q][i]);
     };
-    integ_->set_time(t0);
+    st.history.time = t0;
     try {
-      integ_->step(field_, dt, ext);
+      dyn_.step(st.field, st.history, ws.dynamics, dt, ext);
     } catch (const divergence_error& e) {
-      throw divergence_error("free wake, step " + std::to_string(steps_) + ": " + e.what());
+      throw divergence_error("free wake, step " + std::to_string(st.steps) + ": " + e.what());
     }
   }
 
-  void guard(long step) const {
-    const auto d = vpm::diagnose(field_);
+  void guard(const state& st, long step) const {
+    const auto& field = st.field;
+    const auto d = vpm::diagnose(field);
     if (d.particles == 0) return;
-    if (d.max_strength > p_.max_strength_growth * max_shed_strength_)
+    if (d.max_strength > p_.max_strength_growth * st.max_shed_strength)
       throw divergence_error("free wake diverged at step " + std::to_string(step + 1) +
                              ": particle " + std::to_string(d.max_strength_index) + " (id " +
-                             std::to_string(field_.id(d.max_strength_index)) +
+                             std::to_string(field.id(d.max_strength_index)) +
                              ") has |alpha| = " + azimuth::detail::fmt(d.max_strength) +
                              " m^3/s, more than " + azimuth::detail::fmt(p_.max_strength_growth) +
                              " x the largest shed strength " +
-                             azimuth::detail::fmt(max_shed_strength_) +
+                             azimuth::detail::fmt(st.max_shed_strength) +
                              "; reduce the time step, raise the overlap or turn on relaxation");
-    if (d.max_sigma > p_.max_core_growth * max_shed_core_) {
+    if (d.max_sigma > p_.max_core_growth * st.max_shed_core) {
       std::size_t worst = 0;
-      for (std::size_t i = 0; i < field_.size(); ++i)
-        if (field_.sigma(i) >= d.max_sigma) worst = i;
+      for (std::size_t i = 0; i < field.size(); ++i)
+        if (field.sigma(i) >= d.max_sigma) worst = i;
       throw divergence_error("free wake diverged at step " + std::to_string(step + 1) +
                              ": particle " + std::to_string(worst) + " (id " +
-                             std::to_string(field_.id(worst)) + ") has core " +
+                             std::to_string(field.id(worst)) + ") has core " +
                              azimuth::detail::fmt(d.max_sigma) + " m, more than " +
                              azimuth::detail::fmt(p_.max_core_growth) +
-                             " x the largest shed core " + azimuth::detail::fmt(max_shed_core_));
+                             " x the largest shed core " + azimuth::detail::fmt(st.max_shed_core));
     }
   }
 
-  struct source_arrays {
-    vpm::aligned_vector<S> x, y, z, ax, ay, az, sigma;
-    void clear() {
-      for (auto* a : {&x, &y, &z, &ax, &ay, &az, &sigma}) a->clear();
-    }
-    vpm::source_view<S> view() const {
-      return {x.data(),  y.data(),  z.data(),     ax.data(),
-              ay.data(), az.data(), sigma.data(), x.size()};
-    }
-  };
-  struct output_arrays {
-    vpm::aligned_vector<S> u, v, w;
-    std::array<vpm::aligned_vector<S>, 9> g;
-    void resize(std::size_t n, bool grad) {
-      for (auto* a : {&u, &v, &w}) a->resize(n);
-      for (auto& a : g) a.resize(grad ? n : 0);
-    }
-  };
-
   vortex_particles_params p_;
-  field_type field_;
   Evaluator ev_;
-  std::optional<vpm::field_integrator<Kernel, S, Evaluator>> integ_;
-  mutable Evaluator station_ev_{ev_};  // its own buffers for the station evaluations
-  std::vector<blade_wake> blades_;
-  long steps_ = 0;
-  bool active_ = false;
-  double max_shed_strength_ = 0, max_shed_core_ = 0;
-  // scratch
-  std::vector<vpm::lifting_line> line_s_, line_e_;
-  std::vector<double> gam_, prev_;
-  source_arrays src_;
-  output_arrays out_;
-  mutable vpm::lifting_line line_;
-  mutable vpm::point_workspace<S, typename Evaluator::template output<S>> point_ws_;
-  mutable std::vector<vec3> extra_;
+  dynamics_type dyn_;
 };
 
 static_assert(circulation_coupled_wake<vortex_particles<>> &&

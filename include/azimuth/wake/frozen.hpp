@@ -8,6 +8,7 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <utility>
 
 #include "azimuth/core/error.hpp"
 #include "azimuth/core/stage_types.hpp"
@@ -113,9 +114,13 @@ struct frozen_params {
   /// Mean induced inflow ratio [-] used when not thrust-coupled, and the initial value when
   /// thrust-coupled with initial_from_thrust = false. Positive down.
   double fixed_lambda_i = 0;
-  /// Thrust-coupled only: true starts lambda_0 at the momentum value of the initial snapshot's
-  /// thrust; false starts it at fixed_lambda_i and lets the lag bring it to momentum.
+  /// Thrust-coupled only: true starts lambda_0 at the momentum balance of the rotor's thrust at
+  /// the start (solved by `initialize`, at most start_passes evaluations of the rotor's loads);
+  /// false starts it at fixed_lambda_i and lets the lag bring it to momentum.
   bool initial_from_thrust = true;
+  /// Most evaluations of the rotor's loads in the start-up search of `initialize` (fewer when the
+  /// thrust of two evaluations agrees to 1e-10); 0: lambda_0 from the start snapshot's thrust.
+  int start_passes = 8;
   /// First-order lag time constant of lambda_0 toward its momentum value, in rotor revolutions
   /// (tau = relaxation_revs 2 pi / Omega). 0: lambda_0 follows the thrust instantly.
   double relaxation_revs = 0.5;
@@ -128,6 +133,8 @@ struct frozen_params {
   /// Throws parameter_error naming the member ("frozen_params.<member>") when invalid.
   void validate() const {
     require_finite(fixed_lambda_i, "frozen_params.fixed_lambda_i");
+    require(start_passes >= 0 && start_passes <= 1000, "frozen_params.start_passes",
+            "must be in [0, 1000], got ", start_passes);
     require_non_negative(relaxation_revs, "frozen_params.relaxation_revs");
     require_finite(root_cutout, "frozen_params.root_cutout");
     require(root_cutout >= 0 && root_cutout < 1, "frozen_params.root_cutout",
@@ -137,6 +144,39 @@ struct frozen_params {
             "must be in (0, 1], got ", loss_floor);
   }
 };
+
+/// What a frozen inflow carries from step to step (the wake's `state`, a value).
+struct frozen_state {
+  double lambda_0 = 0;  ///< mean induced inflow ratio [-], positive down
+  double target = 0;    ///< momentum value lambda_0 relaxes toward (last thrust read) [-]
+  double kx = 0;        ///< longitudinal gradient of the law [-]
+  double ky = 0;        ///< lateral gradient of the law [-]
+  double ct = 0;        ///< thrust coefficient last read [-]
+  double mu = 0;        ///< advance ratio last read [-]
+  double lambda_fs = 0;  ///< freestream inflow ratio last read, positive down [-]
+  double chi = 0;        ///< wake skew angle [rad]
+  double psi_wind = 0;   ///< azimuth of the in-plane wind in H [rad]
+  int blades = 0;        ///< N_b last read (Prandtl's losses)
+
+  /// Total inflow ratio lambda_fs + lambda_0 [-].
+  double lambda() const noexcept { return lambda_fs + lambda_0; }
+  bool operator==(const frozen_state&) const = default;
+};
+
+/// Saves or restores a frozen_state (core/archive.hpp).
+template <class Ar>
+void serialize(Ar& ar, frozen_state& s) {
+  ar("lambda_0", s.lambda_0);
+  ar("target", s.target);
+  ar("kx", s.kx);
+  ar("ky", s.ky);
+  ar("ct", s.ct);
+  ar("mu", s.mu);
+  ar("lambda_fs", s.lambda_fs);
+  ar("chi", s.chi);
+  ar("psi_wind", s.psi_wind);
+  ar("blades", s.blades);
+}
 
 /// Prescribed (frozen) inflow: lambda_i(x, psi) = lambda_0 (1 + kx x cos psi' + ky x sin psi') / F.
 ///
@@ -150,11 +190,16 @@ struct frozen_params {
 ///  - F: optional Prandtl tip and root loss factors (product), floored at loss_floor.
 ///
 /// The induced velocity is -lambda_i Omega R z_H (downward for positive thrust), in H [m/s].
-/// Satisfies wake_model with circulation_coupled = false.
-template <inflow_law Law>
+/// The policy holds the parameters and the law (immutable); `frozen_state` what changes.
+/// Satisfies wake_model with circulation_coupled = false. Law: any inflow_law; the default,
+/// any_inflow_law, chooses among the built-in laws at run time (one type for all of them).
+template <inflow_law Law = any_inflow_law>
 class frozen {
  public:
   using law_type = Law;
+  using state = frozen_state;
+  /// A frozen inflow needs no scratch.
+  struct workspace {};
   static constexpr bool circulation_coupled = false;
 
   /// Default parameters and law.
@@ -166,43 +211,48 @@ class frozen {
     params_.validate();
   }
 
-  /// Sets the operating point from the snapshot and lambda_0 from its thrust (momentum) or from
-  /// fixed_lambda_i (see frozen_params), then kx, ky.
-  ///
-  /// Start-up search (thrust-coupled with initial_from_thrust): when the snapshot's loads were
-  /// evaluated with this wake's current inflow (every station's `section_load::induced` is this
-  /// wake's induced velocity there, as in the passes of `rotor_solver::reset`), the call is one
-  /// step of a safeguarded secant (detail::start_search) on the balance
-  /// lambda_0 = momentum(CT(lambda_0)) instead of the plain substitution lambda_0 <- momentum(CT),
-  /// which oscillates with growing amplitude where |d momentum / d lambda_0| > 1. Any other
-  /// snapshot (no loads, loads of another inflow) restarts the search from the momentum value of
-  /// its thrust; `advance` ends it.
-  void initialize(const rotor_snapshot& s) {
+  workspace make_workspace() const { return {}; }
+
+  /// The state at the start of a run for the snapshot (poses, no loads): the operating point and
+  /// lambda_0 = fixed_lambda_i, or (thrust-coupled with initial_from_thrust) the momentum balance
+  /// lambda_0 = momentum(CT(lambda_0)) solved with `evaluate(state)` (the rotor's loads in that
+  /// inflow) by a safeguarded secant (detail::start_search): the plain substitution
+  /// lambda_0 <- momentum(CT) oscillates with growing amplitude where |d momentum / d lambda_0|
+  /// > 1 (high solidity, low thrust, tip loss). Stops after start_passes evaluations or when the
+  /// thrust of two evaluations agrees to 1e-10. A rotor at rest (omega = 0, the first instant of
+  /// a spin-up) starts without inflow.
+  template <class Evaluate>
+  void initialize(state& st, workspace&, const rotor_snapshot& s, Evaluate&& evaluate) const {
     params_.validate();
+    st = state{};
     if (at_rest(s)) {  // the first instant of a spin-up: no inflow yet
-      lambda_0_ = params_.thrust_coupled ? 0.0 : params_.fixed_lambda_i;
-      target_ = lambda_0_;
-      search_ = {};
+      st.lambda_0 = params_.thrust_coupled ? 0.0 : params_.fixed_lambda_i;
+      st.target = st.lambda_0;
       return;
     }
     const bool searching = params_.thrust_coupled && params_.initial_from_thrust;
-    const bool sample = searching && evaluated_with_current_inflow(s);
-    read(s);
-    if (sample) {
-      lambda_0_ = search_.next(lambda_0_, target_ - lambda_0_);
-    } else {
-      search_ = {};
-      lambda_0_ = searching ? target_ : params_.fixed_lambda_i;
+    read(st, s);
+    st.lambda_0 = searching ? st.target : params_.fixed_lambda_i;
+    update_law(st);
+    if (!searching) return;
+    detail::start_search search;
+    double previous = std::numeric_limits<double>::quiet_NaN();
+    for (int pass = 0; pass < params_.start_passes; ++pass) {
+      const rotor_snapshot& e = evaluate(std::as_const(st));
+      if (std::abs(e.thrust - previous) <= 1e-10 * std::abs(e.thrust)) return;
+      previous = e.thrust;
+      read(st, e);
+      st.lambda_0 = search.next(st.lambda_0, st.target - st.lambda_0);
+      update_law(st);
     }
-    update_law();
   }
 
   /// Induced velocity [m/s] in H at points [m] in H: out[i] = -lambda_i(x, psi) Omega R z_H.
   /// Uses the snapshot only for Omega R (and its checks). Throws parameter_error when the spans
   /// differ in size or the snapshot has omega < 0 or radius <= 0. A rotor at rest (omega == 0,
   /// the first instant of a spin-up) has no inflow.
-  void induced_velocity(const rotor_snapshot& s, std::span<const vec3> points,
-                        std::span<vec3> out) const {
+  void induced_velocity(const state& st, workspace&, const rotor_snapshot& s,
+                        std::span<const vec3> points, std::span<vec3> out) const {
     if (points.size() != out.size())
       throw parameter_error("frozen.induced_velocity.out",
                             "needs one velocity per point: " + std::to_string(points.size()) +
@@ -213,7 +263,7 @@ class frozen {
     }
     (void)operating_point::from(s);
     const double vtip = s.omega * s.radius;
-    const double cw = std::cos(psi_wind_), sw = std::sin(psi_wind_);
+    const double cw = std::cos(st.psi_wind), sw = std::sin(st.psi_wind);
     for (std::size_t i = 0; i < points.size(); ++i) {
       const vec3& p = points[i];
       const double r = std::hypot(p.x(), p.y());
@@ -225,8 +275,8 @@ class frozen {
         xc = k * (p.x() * cw + p.y() * sw);
         xs = k * (p.y() * cw - p.x() * sw);
       }
-      double li = lambda_0_ * (1.0 + kx_ * xc + ky_ * xs);
-      if (params_.tip_loss || params_.root_loss) li /= loss_factor(x);
+      double li = st.lambda_0 * (1.0 + st.kx * xc + st.ky * xs);
+      if (params_.tip_loss || params_.root_loss) li /= loss_factor(st, x);
       out[i] = vec3(0, 0, -li * vtip);
     }
   }
@@ -235,53 +285,43 @@ class frozen {
   /// lambda_fs, relaxes lambda_0 toward the momentum value with the exact first-order lag
   /// lambda_0 <- target + (lambda_0 - target) exp(-dt / tau), tau = relaxation_revs 2 pi / Omega,
   /// then recomputes kx, ky. The poses at the step's end (`end`) are not needed.
-  void advance(double dt, const rotor_snapshot& s, const rotor_snapshot& /*end*/) {
+  void advance(state& st, workspace&, double dt, const rotor_snapshot& s,
+               const rotor_snapshot& /*end*/) const {
     require_non_negative(dt, "frozen.advance.dt");
-    search_ = {};
     if (at_rest(s)) return;  // nothing to relax toward while the rotor is at rest
-    read(s);
+    read(st, s);
     if (!params_.thrust_coupled) {
-      lambda_0_ = params_.fixed_lambda_i;
+      st.lambda_0 = params_.fixed_lambda_i;
     } else if (params_.relaxation_revs == 0) {
-      lambda_0_ = target_;
+      st.lambda_0 = st.target;
     } else {
       const double tau = params_.relaxation_revs * 2.0 * pi / s.omega;
-      lambda_0_ = target_ + (lambda_0_ - target_) * std::exp(-dt / tau);
+      st.lambda_0 = st.target + (st.lambda_0 - st.target) * std::exp(-dt / tau);
     }
-    update_law();
+    update_law(st);
   }
 
-  /// Inflow ratio lambda_i(x, psi) [-], positive down, psi [rad] in H (0 aft), x = r/R clamped
-  /// to [0, 1], loss factors included.
-  double inflow_ratio(double x, double psi) const {
+  /// Inflow ratio lambda_i(x, psi) [-] of a state, positive down, psi [rad] in H (0 aft),
+  /// x = r/R clamped to [0, 1], loss factors included.
+  double inflow_ratio(const state& st, double x, double psi) const {
     const double xc = std::clamp(x, 0.0, 1.0);
-    double li = lambda_0_ *
-                (1.0 + kx_ * xc * std::cos(psi - psi_wind_) + ky_ * xc * std::sin(psi - psi_wind_));
-    if (params_.tip_loss || params_.root_loss) li /= loss_factor(xc);
+    double li = st.lambda_0 * (1.0 + st.kx * xc * std::cos(psi - st.psi_wind) +
+                               st.ky * xc * std::sin(psi - st.psi_wind));
+    if (params_.tip_loss || params_.root_loss) li /= loss_factor(st, xc);
     return li;
   }
 
   /// Combined loss factor F(x) [-] of the enabled losses (1 when none), floored at loss_floor,
-  /// with the current total inflow ratio and blade count.
-  double loss_factor(double x) const {
+  /// with the state's total inflow ratio and blade count.
+  double loss_factor(const state& st, double x) const {
     double f = 1.0;
-    if (params_.tip_loss) f *= prandtl_tip_factor(nb_, x, lambda(), params_.loss_floor);
+    if (params_.tip_loss) f *= prandtl_tip_factor(st.blades, x, st.lambda(), params_.loss_floor);
     if (params_.root_loss)
-      f *= prandtl_root_factor(nb_, x, params_.root_cutout, lambda(), params_.loss_floor);
+      f *= prandtl_root_factor(st.blades, x, params_.root_cutout, st.lambda(),
+                               params_.loss_floor);
     return std::max(f, params_.loss_floor);
   }
 
-  double lambda_0() const noexcept { return lambda_0_; }    ///< mean induced inflow ratio [-]
-  double kx() const noexcept { return kx_; }                ///< longitudinal gradient [-]
-  double ky() const noexcept { return ky_; }                ///< lateral gradient [-]
-  double ct() const noexcept { return ct_; }                ///< thrust coefficient last read [-]
-  double mu() const noexcept { return mu_; }                ///< advance ratio last read [-]
-  double lambda_fs() const noexcept { return lambda_fs_; }  ///< freestream inflow ratio [-]
-  double lambda() const noexcept { return lambda_fs_ + lambda_0_; }  ///< total inflow ratio [-]
-  double chi() const noexcept { return chi_; }                       ///< wake skew angle [rad]
-  double psi_wind() const noexcept { return psi_wind_; }  ///< azimuth of the in-plane wind [rad]
-  /// Momentum value lambda_0 relaxes toward (for the last thrust read) [-].
-  double lambda_target() const noexcept { return target_; }
   const frozen_params& params() const noexcept { return params_; }  ///< parameters
   const Law& law() const noexcept { return law_; }                  ///< the inflow law
 
@@ -289,57 +329,33 @@ class frozen {
   // Omega == 0 exactly: a rotor at rest (start of a spin-up ramp). Negative Omega is an error.
   static bool at_rest(const rotor_snapshot& s) noexcept { return s.omega == 0.0; }
 
-  // True when the snapshot holds evaluated loads (some station with a nonzero UT or force: the
-  // zero loads of a snapshot without loads have neither) whose induced velocities are this
-  // wake's at the stations (to round-off of Omega R).
-  bool evaluated_with_current_inflow(const rotor_snapshot& s) const {
-    if (!std::isfinite(s.omega) || !std::isfinite(s.radius) || s.radius <= 0) return false;
-    const double tol = 1e-12 * std::abs(s.omega * s.radius);
-    bool evaluated = false;
-    vec3 mine;
-    for (const auto& b : s.blades) {
-      if (b.loads.size() != b.poses.size()) return false;
-      for (std::size_t i = 0; i < b.poses.size(); ++i) {
-        const section_load& l = b.loads[i];
-        evaluated = evaluated || l.ut != 0 || l.force != vec3::Zero();
-        induced_velocity(s, std::span<const vec3>(&b.poses[i].position, 1),
-                         std::span<vec3>(&mine, 1));
-        if (!((l.induced - mine).cwiseAbs().maxCoeff() <= tol)) return false;
-      }
-    }
-    return evaluated;
-  }
-
-  void read(const rotor_snapshot& s) {
+  void read(state& st, const rotor_snapshot& s) const {
     const operating_point op = operating_point::from(s);
     if (params_.tip_loss || params_.root_loss)
       require(s.number_of_blades >= 1, "rotor_snapshot.number_of_blades",
               "the tip/root loss needs >= 1 blade, got ", s.number_of_blades);
-    ct_ = op.ct;
-    mu_ = op.mu;
-    lambda_fs_ = op.lambda_fs;
-    psi_wind_ = op.psi_wind;
-    nb_ = s.number_of_blades;
-    target_ =
-        params_.thrust_coupled ? momentum_inflow(ct_, mu_, lambda_fs_) : params_.fixed_lambda_i;
+    st.ct = op.ct;
+    st.mu = op.mu;
+    st.lambda_fs = op.lambda_fs;
+    st.psi_wind = op.psi_wind;
+    st.blades = s.number_of_blades;
+    st.target = params_.thrust_coupled ? momentum_inflow(st.ct, st.mu, st.lambda_fs)
+                                       : params_.fixed_lambda_i;
   }
 
-  void update_law() {
-    const skew_state st = skew_state::from(mu_, lambda());
-    chi_ = st.chi;
-    const linear_inflow k = law_.coefficients(st);
-    kx_ = k.kx;
-    ky_ = k.ky;
+  void update_law(state& st) const {
+    const skew_state sk = skew_state::from(st.mu, st.lambda());
+    st.chi = sk.chi;
+    const linear_inflow k = law_.coefficients(sk);
+    st.kx = k.kx;
+    st.ky = k.ky;
   }
 
   frozen_params params_{};
   Law law_{};
-  double lambda_0_ = 0, target_ = 0, kx_ = 0, ky_ = 0, ct_ = 0, mu_ = 0, lambda_fs_ = 0;
-  double chi_ = 0, psi_wind_ = 0;
-  int nb_ = 0;
-  detail::start_search search_{};
 };
 
-static_assert(wake_model<frozen<uniform>> && wake_model<frozen<drees>>);
+static_assert(wake_model<frozen<uniform>> && wake_model<frozen<drees>> &&
+              wake_model<frozen<any_inflow_law>>);
 
 }  // namespace azimuth::wake

@@ -1,10 +1,15 @@
 // Linear inflow laws lambda_i = lambda_0 (1 + kx x cos psi + ky x sin psi): the inflow_law concept.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <concepts>
 #include <numbers>
+#include <optional>
 #include <string_view>
+#include <type_traits>
+#include <utility>
+#include <variant>
 
 #include "azimuth/core/error.hpp"
 
@@ -44,14 +49,28 @@ struct linear_inflow {
 ///
 /// | expression            | type / meaning                                                 |
 /// |-----------------------|----------------------------------------------------------------|
-/// | `L::name`             | convertible to std::string_view: the law's name for output     |
+/// | `L::name` or `l.name()` | convertible to std::string_view: the law's name for output   |
 /// | `l.coefficients(s)`   | `linear_inflow` for `const L& l`, `const skew_state& s`        |
 /// | copy construction     | laws are copied into the wake policy                           |
+///
+/// A law fixed at compile time names itself with a static `name`; a law chosen at run time
+/// (any_inflow_law) with a member function `name()`. `inflow_law_name(l)` reads either.
 template <class L>
-concept inflow_law = std::copy_constructible<L> && requires(const L& l, const skew_state& s) {
-  { L::name } -> std::convertible_to<std::string_view>;
+concept inflow_law = std::copy_constructible<L> &&
+    (requires { { L::name } -> std::convertible_to<std::string_view>; } ||
+     requires(const L& l) { { l.name() } -> std::convertible_to<std::string_view>; }) &&
+    requires(const L& l, const skew_state& s) {
   { l.coefficients(s) } -> std::same_as<linear_inflow>;
 };
+
+/// The name of a law (its static `name`, or its `name()`).
+template <inflow_law L>
+std::string_view inflow_law_name(const L& l) {
+  if constexpr (requires { { l.name() } -> std::convertible_to<std::string_view>; })
+    return l.name();
+  else
+    return L::name;
+}
 
 /// Uniform inflow (Glauert momentum only): kx = ky = 0.
 struct uniform {
@@ -134,5 +153,53 @@ struct howlett {
 static_assert(inflow_law<uniform> && inflow_law<drees> && inflow_law<coleman> &&
               inflow_law<pitt_peters> && inflow_law<payne> && inflow_law<white_blake> &&
               inflow_law<howlett>);
+
+/// One of the laws above, chosen at run time (a case file's `wake.model`): a value, so that a
+/// frozen wake is one type (`frozen<any_inflow_law>`, one solver stack) whatever the law. A
+/// user's own law type still composes `frozen<UserLaw>` directly.
+class any_inflow_law {
+ public:
+  /// The alternatives, in the order of `names`.
+  using variant = std::variant<uniform, drees, pitt_peters, coleman, payne, white_blake, howlett>;
+
+  /// Drees by default.
+  any_inflow_law() : law_(drees{}) {}
+  /// Holds the law l (implicit: any of the built-in laws converts).
+  template <class L>
+  requires std::is_constructible_v<variant, L>
+  any_inflow_law(L l) : law_(std::move(l)) {}  // NOLINT(google-explicit-constructor)
+
+  /// The name of the law held.
+  std::string_view name() const {
+    return std::visit([](const auto& l) { return std::string_view(l.name); }, law_);
+  }
+  /// {kx, ky} of the law held.
+  linear_inflow coefficients(const skew_state& s) const {
+    return std::visit([&](const auto& l) { return l.coefficients(s); }, law_);
+  }
+  /// The law held.
+  const variant& get() const noexcept { return law_; }
+
+  /// The built-in law of that name (default parameters), or empty.
+  static std::optional<any_inflow_law> from_name(std::string_view name) {
+    std::optional<any_inflow_law> out;
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+      ((std::variant_alternative_t<I, variant>::name == name
+            ? (void)(out = any_inflow_law(std::variant_alternative_t<I, variant>{}))
+            : (void)0),
+       ...);
+    }(std::make_index_sequence<std::variant_size_v<variant>>{});
+    return out;
+  }
+  /// Names of the built-in laws.
+  static constexpr std::array<std::string_view, 7> names{
+      uniform::name, drees::name,       pitt_peters::name, coleman::name,
+      payne::name,   white_blake::name, howlett::name};
+
+ private:
+  variant law_;
+};
+
+static_assert(inflow_law<any_inflow_law>);
 
 }  // namespace azimuth::wake

@@ -29,7 +29,7 @@ int main() {
   rotor_solver solver(blade::rigid_hinged(p), wake::frozen<wake::uniform>(), foil, integrate::rk4{},
                       4, c, f);
   const auto r = run_to_periodic(solver, trim_options{});
-  const double lambda = solver.wake().lambda_0();
+  const double lambda = solver.wake_state().lambda_0;
   std::printf("consumer: CT = %.6f, lambda_i = %.6f, sqrt(CT/2) = %.6f, %d revolutions\n",
               r.last.ct, lambda, std::sqrt(r.last.ct / 2), r.revolutions);
   const bool ok =

@@ -223,21 +223,49 @@ struct no_external_velocity {
   void operator()(const target_view<S>&, double, induced_view<double>) const noexcept {}
 };
 
-/// Scratch memory of a field_integrator (mutable, reallocated when the field grows).
-template <class Out>
+/// What the dynamics of a field carries from step to step besides the particles (a value: copy
+/// it with the field to save a run, assign both to restore it): the simulated time, counters,
+/// the strength reference of the runaway guard and the Adams-Bashforth history.
+struct field_history {
+  double time = 0;                      ///< simulated time [s]
+  std::uint64_t steps = 0;              ///< steps taken
+  std::uint64_t evaluations = 0;        ///< induction evaluations (N^2 sums), for cost accounting
+  double strength_ref = 0;              ///< largest max |alpha| at a structural change [m^4/s]
+  bool has_prev = false;                ///< AB2 history valid
+  std::uint64_t prev_revision = 0;      ///< field revision the history belongs to
+  double prev_dt = 0;                   ///< step of the history [s]
+  std::vector<std::uint64_t> prev_ids;  ///< AB2: particle ids of the history, increasing
+  /// AB2: previous rates (x, y, z, ax, ay, az, sigma^2) of the particles prev_ids, in double.
+  std::array<aligned_vector<double>, 7> prev;
+};
+
+/// Saves or restores a field_history (core/archive.hpp).
+template <class Ar>
+void serialize(Ar& ar, field_history& h) {
+  ar("time", h.time);
+  ar("steps", h.steps);
+  ar("evaluations", h.evaluations);
+  ar("strength_ref", h.strength_ref);
+  ar("has_prev", h.has_prev);
+  ar("prev_revision", h.prev_revision);
+  ar("prev_dt", h.prev_dt);
+  ar("prev_ids", h.prev_ids);
+  for (int k = 0; k < 7; ++k) ar("prev" + std::to_string(k), h.prev[k]);
+}
+
+/// Scratch memory of a field_dynamics (reallocated when the field grows), with the evaluator
+/// that does the sums (its buffers, e.g. the tree's, are scratch too).
+template <class Evaluator, class Out>
 struct field_workspace {
+  Evaluator evaluator{};  ///< evaluator of the induction sums (a copy of the model's)
   /// Induced velocity and gradient at the particles (kernel output type).
   aligned_vector<Out> u, v, w;
   std::array<aligned_vector<Out>, 9> grad;  ///< grad[3i+j] = du_i/dx_j
-  /// Per-particle rates (x, y, z, ax, ay, az, sigma^2) in double: current stage, RK3
-  /// accumulator, AB2 previous rate, and the double-precision copy of the external velocity.
-  std::array<aligned_vector<double>, 7> rate, acc, prev;
+  /// Per-particle rates (x, y, z, ax, ay, az, sigma^2) in double: current stage and RK3
+  /// accumulator, and the double-precision copy of the external velocity.
+  std::array<aligned_vector<double>, 7> rate, acc;
   aligned_vector<double> eu, ev, ew;
   std::array<aligned_vector<double>, 9> egrad;
-  bool has_prev = false;                  ///< AB2 history valid
-  std::uint64_t prev_revision = 0;        ///< field revision the history belongs to
-  double prev_dt = 0;                     ///< step of the history [s]
-  std::vector<std::uint64_t> prev_ids;    ///< AB2: particle ids of the history, increasing
   std::vector<std::uint8_t> has_history;  ///< AB2: particle i has a previous rate
 
   /// Sizes every array for n particles (gradients only when needed).
@@ -246,15 +274,15 @@ struct field_workspace {
     for (auto& g : grad) g.resize(gradient ? n : 0);
     for (auto& r : rate) r.resize(n);
     for (auto& r : acc) r.resize(n);
-    for (auto& r : prev) r.resize(n);
     for (auto* a : {&eu, &ev, &ew}) a->resize(n);
     for (auto& g : egrad) g.resize(gradient ? n : 0);
   }
 };
 
-/// Advances a particle_field<S> in time with the induction of Kernel computed by Evaluator
-/// (an induction_evaluator: reference_evaluator, simd_evaluator or tree_evaluator; the
-/// integrator holds one, default-constructed or given to the constructor).
+/// The dynamics of a particle_field<S> with the induction of Kernel computed by Evaluator (an
+/// induction_evaluator: reference_evaluator, simd_evaluator or tree_evaluator): an immutable
+/// model (parameters and the evaluator's settings) that advances a field and its history
+/// (`state`, a field_history) with scratch in a `workspace`.
 ///
 /// The particle ODEs (inertial frame, SI units):
 ///   dx_p/dt      = U_inf + u_ext(x_p, t) + u(x_p),    u = induced velocity of the other particles
@@ -264,146 +292,134 @@ struct field_workspace {
 /// direction omega_hat = curl u / |curl u|, where curl u is taken from the gradient of the
 /// particles' induced velocity (the particle's own, antisymmetric, contribution is excluded, as
 /// in FLOWVPM; the external velocity's curl is not vorticity of this field and is left out).
-/// Parameters are fixed at construction; the workspace and the AB2 history live in the integrator,
-/// so one integrator advances one field.
 template <class Kernel, class S = double, induction_evaluator Evaluator = reference_evaluator>
-class field_integrator {
+class field_dynamics {
  public:
   using out_t = typename Evaluator::template output<S>;  ///< induction output scalar
+  using state = field_history;
+  using workspace = field_workspace<Evaluator, out_t>;
 
   /// Validates and stores the parameters (throws parameter_error), with a default evaluator.
-  explicit field_integrator(field_dynamics_params p = {}) : p_(std::move(p)) { p_.validate(); }
+  explicit field_dynamics(field_dynamics_params p = {}) : p_(std::move(p)) { p_.validate(); }
   /// Validates and stores the parameters, with the evaluator ev (e.g. a tree_evaluator with
   /// its own theta, order and crossover).
-  field_integrator(field_dynamics_params p, Evaluator ev) : p_(std::move(p)), ev_(std::move(ev)) {
+  field_dynamics(field_dynamics_params p, Evaluator ev) : p_(std::move(p)), ev_(std::move(ev)) {
     p_.validate();
   }
 
   /// The parameters.
   const field_dynamics_params& params() const noexcept { return p_; }
-  /// The evaluator of the induction sums (e.g. tree_evaluator::stats, last_was_tree).
-  const Evaluator& evaluator() const noexcept { return ev_; }
-  /// Simulated time [s] (sum of the steps taken, plus the start time).
-  double time() const noexcept { return t_; }
-  /// Sets the simulated time [s] (e.g. the start time).
-  void set_time(double t) {
-    require_finite(t, "field_integrator.set_time.t");
-    t_ = t;
+  /// Scratch for steps of this model (a copy of its evaluator).
+  workspace make_workspace() const {
+    workspace ws;
+    ws.evaluator = ev_;
+    return ws;
   }
-  /// Number of steps taken.
-  std::uint64_t steps() const noexcept { return steps_; }
-  /// Induction evaluations done (N^2 sums), for cost accounting.
-  std::uint64_t evaluations() const noexcept { return evaluations_; }
-  /// Forgets the multistep history (the next AB2 step is an Euler step).
-  void reset_history() noexcept { ws_.has_prev = false; }
 
-  /// Advances f by dt [s] > 0 without an external velocity.
-  void step(particle_field<S>& f, double dt) { step(f, dt, no_external_velocity{}); }
-
-  /// Advances f by dt [s] > 0. ext(targets, t, add) adds, for the particles at time t, an
-  /// external velocity into add.u/v/w [m/s] (e.g. bound vortices of blades) and, when
-  /// add.has_gradient(), its gradient into add.grad (du_i/dx_j [1/s]); arrays arrive zeroed.
-  /// Throws divergence_error if the field becomes non-finite or its strength runs away.
+  /// Advances f and its history h by dt [s] > 0. ext(targets, t, add) adds, for the particles
+  /// at time t, an external velocity into add.u/v/w [m/s] (e.g. bound vortices of blades) and,
+  /// when add.has_gradient(), its gradient into add.grad (du_i/dx_j [1/s]); arrays arrive
+  /// zeroed. Throws divergence_error if the field becomes non-finite or its strength runs away.
   template <class External>
-  void step(particle_field<S>& f, double dt, External&& ext) {
+  void step(particle_field<S>& f, state& h, workspace& ws, double dt, External&& ext) const {
     require_positive(dt, "field_integrator.step.dt");
     const std::size_t n = f.size();
     bool remapped = false;
-    if (f.revision() != ws_.prev_revision) {
+    if (f.revision() != h.prev_revision) {
       // AB2: carry the previous rates over to the particles that survived, by id
-      remapped = p_.integrator == time_scheme::ab2 && ws_.has_prev && remap_history(f);
-      ws_.has_prev = remapped;
-      strength_ref_ = std::max(strength_ref_, diagnose(f).max_strength);
+      remapped = p_.integrator == time_scheme::ab2 && h.has_prev && remap_history(f, h, ws);
+      h.has_prev = remapped;
+      h.strength_ref = std::max(h.strength_ref, diagnose(f).max_strength);
     }
     if (n > 0) {
-      ws_.resize(n, needs_gradient());
-      if (!remapped) ws_.has_history.assign(n, 1);
+      ws.resize(n, needs_gradient());
+      if (!remapped) ws.has_history.assign(n, 1);
       switch (p_.integrator) {
         case time_scheme::euler:
-          evaluate(f, t_, ext, true);
-          update(f, dt, ws_.rate);
+          evaluate(f, h, ws, h.time, ext, true);
+          update(f, dt, ws.rate);
           break;
         case time_scheme::ab2:
-          evaluate(f, t_, ext, true);
-          if (ws_.has_prev) {
-            const double r = dt / ws_.prev_dt;
+          evaluate(f, h, ws, h.time, ext, true);
+          if (h.has_prev) {
+            const double r = dt / h.prev_dt;
             const double c1 = 1.0 + 0.5 * r, c0 = -0.5 * r;
             for (int k = 0; k < 7; ++k)
               for (std::size_t i = 0; i < n; ++i)
-                ws_.acc[k][i] =
-                    ws_.has_history[i] ? c1 * ws_.rate[k][i] + c0 * ws_.prev[k][i] : ws_.rate[k][i];
-            update(f, dt, ws_.acc);
+                ws.acc[k][i] =
+                    ws.has_history[i] ? c1 * ws.rate[k][i] + c0 * h.prev[k][i] : ws.rate[k][i];
+            update(f, dt, ws.acc);
           } else {
-            update(f, dt, ws_.rate);
+            update(f, dt, ws.rate);
           }
-          std::swap(ws_.prev, ws_.rate);
-          ws_.has_prev = true;
-          ws_.prev_dt = dt;
-          ws_.prev_ids.resize(n);
-          for (std::size_t i = 0; i < n; ++i) ws_.prev_ids[i] = f.id(i);
+          std::swap(h.prev, ws.rate);
+          h.has_prev = true;
+          h.prev_dt = dt;
+          h.prev_ids.resize(n);
+          for (std::size_t i = 0; i < n; ++i) h.prev_ids[i] = f.id(i);
           break;
         case time_scheme::rk3: {
           static constexpr double a[3] = {0.0, -5.0 / 9.0, -153.0 / 128.0};
           static constexpr double b[3] = {1.0 / 3.0, 15.0 / 16.0, 8.0 / 15.0};
           static constexpr double c[3] = {0.0, 1.0 / 3.0, 3.0 / 4.0};
           for (int s = 0; s < 3; ++s) {
-            evaluate(f, t_ + c[s] * dt, ext, s == 0);
+            evaluate(f, h, ws, h.time + c[s] * dt, ext, s == 0);
             for (int k = 0; k < 7; ++k)
               for (std::size_t i = 0; i < n; ++i)
-                ws_.acc[k][i] = a[s] * ws_.acc[k][i] + dt * ws_.rate[k][i];
-            update(f, b[s], ws_.acc);
+                ws.acc[k][i] = a[s] * ws.acc[k][i] + dt * ws.rate[k][i];
+            update(f, b[s], ws.acc);
           }
           break;
         }
       }
       f.age_by(dt);
     }
-    t_ += dt;
-    ++steps_;
-    ws_.prev_revision = f.revision();
-    check_finite(f, steps_);
-    if (p_.max_strength_growth > 0 && strength_ref_ > 0) {
+    h.time += dt;
+    ++h.steps;
+    h.prev_revision = f.revision();
+    check_finite(f, h.steps);
+    if (p_.max_strength_growth > 0 && h.strength_ref > 0) {
       const auto d = diagnose(f);
-      if (d.max_strength > p_.max_strength_growth * strength_ref_)
-        throw divergence_error("vortex particles diverged at step " + std::to_string(steps_) +
+      if (d.max_strength > p_.max_strength_growth * h.strength_ref)
+        throw divergence_error("vortex particles diverged at step " + std::to_string(h.steps) +
                                ": particle " + std::to_string(d.max_strength_index) + " (id " +
                                std::to_string(f.id(d.max_strength_index)) +
                                ") has |alpha| = " + ::azimuth::detail::fmt(d.max_strength) + " > " +
                                ::azimuth::detail::fmt(p_.max_strength_growth) + " x reference " +
-                               ::azimuth::detail::fmt(strength_ref_));
+                               ::azimuth::detail::fmt(h.strength_ref));
     }
   }
 
-  /// Velocity [m/s] at each particle from the last evaluation (induced + freestream + external),
+  /// Velocity [m/s] at particle i from the last evaluation (induced + freestream + external),
   /// valid after a step for the particles of its last stage.
-  vec3 last_velocity(std::size_t i) const {
-    const auto& r = p_.integrator == time_scheme::ab2 ? ws_.prev : ws_.rate;  // AB2 swapped them
+  vec3 last_velocity(const state& h, const workspace& ws, std::size_t i) const {
+    const auto& r = p_.integrator == time_scheme::ab2 ? h.prev : ws.rate;  // AB2 swapped them
     return {r[0].at(i), r[1].at(i), r[2].at(i)};
   }
 
  private:
-  // Reorders the AB2 history (rates of the particles with ws_.prev_ids) to the particles of f,
+  // Reorders the AB2 history (rates of the particles with h.prev_ids) to the particles of f,
   // matching ids (both increasing: ids are given in creation order and removal is stable);
-  // has_history[i] tells which particles have one. False when no particle survived.
-  bool remap_history(const particle_field<S>& f) {
-    const std::size_t n = f.size(), m = ws_.prev_ids.size();
-    if (m == 0 || n == 0 || ws_.prev[0].size() < m) return false;
-    ws_.has_history.assign(n, 0);
-    for (auto& r : ws_.acc) r.resize(n);
+  // ws.has_history[i] tells which particles have one. False when no particle survived.
+  static bool remap_history(const particle_field<S>& f, state& h, workspace& ws) {
+    const std::size_t n = f.size(), m = h.prev_ids.size();
+    if (m == 0 || n == 0 || h.prev[0].size() < m) return false;
+    ws.has_history.assign(n, 0);
+    for (auto& r : ws.acc) r.resize(n);
     std::size_t j = 0, found = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint64_t id = f.id(i);
       if (i > 0 && id <= f.id(i - 1)) return false;  // not in creation order: no history
-      while (j < m && ws_.prev_ids[j] < id) ++j;
-      if (j < m && ws_.prev_ids[j] == id) {
-        for (int k = 0; k < 7; ++k) ws_.acc[k][i] = ws_.prev[k][j];
-        ws_.has_history[i] = 1;
+      while (j < m && h.prev_ids[j] < id) ++j;
+      if (j < m && h.prev_ids[j] == id) {
+        for (int k = 0; k < 7; ++k) ws.acc[k][i] = h.prev[k][j];
+        ws.has_history[i] = 1;
         ++found;
       } else {
-        for (int k = 0; k < 7; ++k) ws_.acc[k][i] = 0.0;
+        for (int k = 0; k < 7; ++k) ws.acc[k][i] = 0.0;
       }
     }
-    std::swap(ws_.prev, ws_.acc);
+    std::swap(h.prev, ws.acc);
     return found > 0;
   }
 
@@ -411,35 +427,36 @@ class field_integrator {
     return p_.stretching != stretching_scheme::none || p_.relaxation > 0;
   }
 
-  // Fills ws_.rate with the right-hand side at the field's current state and time t.
+  // Fills ws.rate with the right-hand side at the field's current state and time t.
   // first: the first evaluation of the step (where relaxation is applied).
   template <class External>
-  void evaluate(particle_field<S>& f, double t, External& ext, bool first) {
+  void evaluate(particle_field<S>& f, state& h, workspace& ws, double t, External& ext,
+                bool first) const {
     const std::size_t n = f.size();
     const bool grad = needs_gradient();
     induced_view<out_t> iv;
-    iv.u = ws_.u.data();
-    iv.v = ws_.v.data();
-    iv.w = ws_.w.data();
+    iv.u = ws.u.data();
+    iv.v = ws.v.data();
+    iv.w = ws.w.data();
     if (grad)
-      for (int k = 0; k < 9; ++k) iv.grad[k] = ws_.grad[k].data();
+      for (int k = 0; k < 9; ++k) iv.grad[k] = ws.grad[k].data();
     induction_options opt = p_.induction;
     opt.self = true;
-    ev_.template induce<Kernel, S>(f.view(), f.targets(), iv, opt);
-    ++evaluations_;
+    ws.evaluator.template induce<Kernel, S>(f.view(), f.targets(), iv, opt);
+    ++h.evaluations;
 
     // External velocity (double, zeroed, then added).
     induced_view<double> ev;
-    ev.u = ws_.eu.data();
-    ev.v = ws_.ev.data();
-    ev.w = ws_.ew.data();
-    std::fill(ws_.eu.begin(), ws_.eu.end(), 0.0);
-    std::fill(ws_.ev.begin(), ws_.ev.end(), 0.0);
-    std::fill(ws_.ew.begin(), ws_.ew.end(), 0.0);
+    ev.u = ws.eu.data();
+    ev.v = ws.ev.data();
+    ev.w = ws.ew.data();
+    std::fill(ws.eu.begin(), ws.eu.end(), 0.0);
+    std::fill(ws.ev.begin(), ws.ev.end(), 0.0);
+    std::fill(ws.ew.begin(), ws.ew.end(), 0.0);
     if (grad)
       for (int k = 0; k < 9; ++k) {
-        std::fill(ws_.egrad[k].begin(), ws_.egrad[k].end(), 0.0);
-        ev.grad[k] = ws_.egrad[k].data();
+        std::fill(ws.egrad[k].begin(), ws.egrad[k].end(), 0.0);
+        ev.grad[k] = ws.egrad[k].data();
       }
     ext(f.targets(), t, ev);
 
@@ -448,25 +465,25 @@ class field_integrator {
     S* az = f.az();
     const double nu2 = p_.diffusion == diffusion_scheme::core_spreading ? 2.0 * p_.viscosity : 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      ws_.rate[0][i] = p_.freestream[0] + ws_.eu[i] + double(ws_.u[i]);
-      ws_.rate[1][i] = p_.freestream[1] + ws_.ev[i] + double(ws_.v[i]);
-      ws_.rate[2][i] = p_.freestream[2] + ws_.ew[i] + double(ws_.w[i]);
-      ws_.rate[6][i] = nu2;
+      ws.rate[0][i] = p_.freestream[0] + ws.eu[i] + double(ws.u[i]);
+      ws.rate[1][i] = p_.freestream[1] + ws.ev[i] + double(ws.v[i]);
+      ws.rate[2][i] = p_.freestream[2] + ws.ew[i] + double(ws.w[i]);
+      ws.rate[6][i] = nu2;
       if (!grad) {
-        ws_.rate[3][i] = ws_.rate[4][i] = ws_.rate[5][i] = 0.0;
+        ws.rate[3][i] = ws.rate[4][i] = ws.rate[5][i] = 0.0;
         continue;
       }
       mat3 g;  // g(r, c) = du_r/dx_c
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c)
-          g(r, c) = double(ws_.grad[3 * r + c][i]) + ws_.egrad[3 * r + c][i];
+          g(r, c) = double(ws.grad[3 * r + c][i]) + ws.egrad[3 * r + c][i];
       vec3 a{double(ax[i]), double(ay[i]), double(az[i])};
       if (first && p_.relaxation > 0) {
         // the particles' own vorticity: the external velocity (e.g. blades' bound vortices)
         // is not vorticity of this field
         mat3 gi;
         for (int r = 0; r < 3; ++r)
-          for (int c = 0; c < 3; ++c) gi(r, c) = double(ws_.grad[3 * r + c][i]);
+          for (int c = 0; c < 3; ++c) gi(r, c) = double(ws.grad[3 * r + c][i]);
         const vec3 omega(gi(2, 1) - gi(1, 2), gi(0, 2) - gi(2, 0), gi(1, 0) - gi(0, 1));
         const double on = omega.norm();
         if (on > 0 && std::isfinite(on)) {
@@ -482,14 +499,15 @@ class field_integrator {
         da = g * a;
       else if (p_.stretching == stretching_scheme::transposed)
         da = g.transpose() * a;
-      ws_.rate[3][i] = da[0];
-      ws_.rate[4][i] = da[1];
-      ws_.rate[5][i] = da[2];
+      ws.rate[3][i] = da[0];
+      ws.rate[4][i] = da[1];
+      ws.rate[5][i] = da[2];
     }
   }
 
   // q <- q + c * inc for every state component (sigma through sigma^2).
-  void update(particle_field<S>& f, double c, const std::array<aligned_vector<double>, 7>& inc) {
+  void update(particle_field<S>& f, double c,
+              const std::array<aligned_vector<double>, 7>& inc) const {
     S* arr[6] = {f.x(), f.y(), f.z(), f.ax(), f.ay(), f.az()};
     const std::size_t n = f.size();
     for (int k = 0; k < 6; ++k)
@@ -505,11 +523,62 @@ class field_integrator {
 
   field_dynamics_params p_;
   Evaluator ev_{};
-  field_workspace<out_t> ws_;
-  double t_ = 0;
-  std::uint64_t steps_ = 0;
-  std::uint64_t evaluations_ = 0;
-  double strength_ref_ = 0;
+};
+
+/// A field_dynamics with its history and workspace in one object: the convenient stepper for a
+/// program that advances one field (the vortex-ring driver, tests). Parameters are fixed at
+/// construction; one integrator advances one field.
+template <class Kernel, class S = double, induction_evaluator Evaluator = reference_evaluator>
+class field_integrator {
+ public:
+  using dynamics_type = field_dynamics<Kernel, S, Evaluator>;
+  using out_t = typename dynamics_type::out_t;  ///< induction output scalar
+
+  /// Validates and stores the parameters (throws parameter_error), with a default evaluator.
+  explicit field_integrator(field_dynamics_params p = {})
+      : dyn_(std::move(p)), ws_(dyn_.make_workspace()) {}
+  /// Validates and stores the parameters, with the evaluator ev.
+  field_integrator(field_dynamics_params p, Evaluator ev)
+      : dyn_(std::move(p), std::move(ev)), ws_(dyn_.make_workspace()) {}
+
+  /// The parameters.
+  const field_dynamics_params& params() const noexcept { return dyn_.params(); }
+  /// The dynamics model.
+  const dynamics_type& dynamics() const noexcept { return dyn_; }
+  /// The evaluator of the induction sums (e.g. tree_evaluator::stats, last_was_tree).
+  const Evaluator& evaluator() const noexcept { return ws_.evaluator; }
+  /// The history (time, counters, AB2 rates): a value, saved and restored with the field.
+  const field_history& history() const noexcept { return h_; }
+  /// Replaces the history (a restart).
+  void set_history(field_history h) { h_ = std::move(h); }
+  /// Simulated time [s] (sum of the steps taken, plus the start time).
+  double time() const noexcept { return h_.time; }
+  /// Sets the simulated time [s] (e.g. the start time).
+  void set_time(double t) {
+    require_finite(t, "field_integrator.set_time.t");
+    h_.time = t;
+  }
+  /// Number of steps taken.
+  std::uint64_t steps() const noexcept { return h_.steps; }
+  /// Induction evaluations done (N^2 sums), for cost accounting.
+  std::uint64_t evaluations() const noexcept { return h_.evaluations; }
+  /// Forgets the multistep history (the next AB2 step is an Euler step).
+  void reset_history() noexcept { h_.has_prev = false; }
+
+  /// Advances f by dt [s] > 0 without an external velocity.
+  void step(particle_field<S>& f, double dt) { step(f, dt, no_external_velocity{}); }
+  /// Advances f by dt [s] > 0 with an external velocity (field_dynamics::step).
+  template <class External>
+  void step(particle_field<S>& f, double dt, External&& ext) {
+    dyn_.step(f, h_, ws_, dt, ext);
+  }
+  /// Velocity [m/s] at particle i from the last evaluation (field_dynamics::last_velocity).
+  vec3 last_velocity(std::size_t i) const { return dyn_.last_velocity(h_, ws_, i); }
+
+ private:
+  dynamics_type dyn_;
+  typename dynamics_type::workspace ws_;
+  field_history h_;
 };
 
 }  // namespace azimuth::vpm

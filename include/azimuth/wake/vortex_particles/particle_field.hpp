@@ -225,6 +225,33 @@ class particle_field {
     return {x_.data(), y_.data(), z_.data(), sigma_.data(), size()};
   }
 
+  /// Saves or restores the field (core/archive.hpp): every particle's position, strength, core,
+  /// id and age, the next id and the revision, so that a restored field continues exactly (ids
+  /// and the integrator's AB2 history by id). Pending removals are compacted first on save.
+  template <class Ar>
+  friend void serialize(Ar& ar, particle_field& f) {
+    f.compact();
+    ar("x", f.x_);
+    ar("y", f.y_);
+    ar("z", f.z_);
+    ar("ax", f.ax_);
+    ar("ay", f.ay_);
+    ar("az", f.az_);
+    ar("sigma", f.sigma_);
+    ar("id", f.id_);
+    ar("age", f.age_);
+    ar("next_id", f.next_id_);
+    ar("revision", f.revision_);
+    const std::size_t n = f.x_.size();
+    for (auto* a : f.arrays())
+      if (a->size() != n)
+        throw parameter_error("particle_field", "restored arrays of different lengths");
+    if (f.id_.size() != n || f.age_.size() != n)
+      throw parameter_error("particle_field", "restored ids or ages of a different length");
+    f.marked_.assign(n, 0);
+    f.n_marked_ = 0;
+  }
+
  private:
   void check_index(std::size_t i) const {
     if (i >= size())
