@@ -19,20 +19,25 @@ namespace {
 // plus a uniform "free wake" part w0 independent of Gamma. Counts its calls.
 struct local_feedback_wake {
   static constexpr bool circulation_coupled = true;
+  struct state {};  // nothing changes in time
+  struct workspace {
+    long free_calls = 0;  // counted where a wake may write during evaluations
+    std::size_t last_points = 0;
+  };
   double k = 0.5;   // [1/m]
   double w0 = 0.0;  // [m/s]
-  mutable long free_calls = 0;
-  mutable std::size_t last_points = 0;
-  void initialize(const rotor_snapshot&) {}
-  void advance(double, const rotor_snapshot&, const rotor_snapshot&) {}
-  void free_velocity(const rotor_snapshot&, std::span<const vec3> points,
-                     std::span<vec3> out) const {
-    ++free_calls;
-    last_points = points.size();
+  workspace make_workspace() const { return {}; }
+  template <class Evaluate>
+  void initialize(state&, workspace&, const rotor_snapshot&, Evaluate&&) const {}
+  void advance(state&, workspace&, double, const rotor_snapshot&, const rotor_snapshot&) const {}
+  void free_velocity(const state&, workspace& ws, const rotor_snapshot&,
+                     std::span<const vec3> points, std::span<vec3> out) const {
+    ++ws.free_calls;
+    ws.last_points = points.size();
     for (auto& o : out) o = vec3(0, 0, -w0);
   }
-  void bound_velocity(const rotor_snapshot& s, std::span<const vec3> points,
-                      std::span<vec3> out) const {
+  void bound_velocity(const state&, workspace&, const rotor_snapshot& s,
+                      std::span<const vec3> points, std::span<vec3> out) const {
     for (std::size_t i = 0; i < points.size(); ++i) {
       double best = std::numeric_limits<double>::infinity(), gamma = 0;
       for (const auto& b : s.blades)
@@ -46,9 +51,9 @@ struct local_feedback_wake {
       out[i] = vec3(0, 0, -k * gamma);
     }
   }
-  void induced_velocity(const rotor_snapshot& s, std::span<const vec3> points,
-                        std::span<vec3> out) const {
-    bound_velocity(s, points, out);
+  void induced_velocity(const state& st, workspace& ws, const rotor_snapshot& s,
+                        std::span<const vec3> points, std::span<vec3> out) const {
+    bound_velocity(st, ws, s, points, out);
     for (auto& o : out) o.z() -= w0;
   }
 };
@@ -83,11 +88,11 @@ TEST_CASE("circulation-coupled wake: the fixed point makes Gamma and downwash co
     w.w0 = 0.3;
     rotor_solver solver(blade::rigid_hinged(params()), w, airfoil::thin_airfoil{}, integrate::rk4{},
                         2, c, f, ss);
-    const long calls0 = solver.wake().free_calls;
+    const long calls0 = solver.wake_workspace().free_calls;
     for (int i = 0; i < 5; ++i) solver.step();
     // RK4: 4 stages per step, the first reused from the step's start snapshot; + 1 snapshot
-    CHECK(solver.wake().free_calls - calls0 == 5 * (3 + 1));
-    CHECK(solver.wake().last_points == 2 * 12);  // all stations of both blades in one call
+    CHECK(solver.wake_workspace().free_calls - calls0 == 5 * (3 + 1));
+    CHECK(solver.wake_workspace().last_points == 2 * 12);  // all stations of both blades in one call
     CHECK(solver.coupling().unconverged == 0);
     CHECK(solver.coupling().max_residual <= 1e-10);
     return solver.snapshot();

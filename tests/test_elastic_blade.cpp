@@ -45,7 +45,7 @@ TEST_CASE("Elastic blade: bad parameters name the parameter", "[elastic_blade]")
     REQUIRE_THROWS_WITH(blade::elastic_blade(p), Catch::Contains("root_offset"));
   }
   SECTION("massless section") {
-    p.mass_per_length = geometry::radial_function::constant(0.0);
+    p.section.mass_per_length = 0.0;
     REQUIRE_THROWS_WITH(blade::elastic_blade(p), Catch::Contains("mass_per_length"));
   }
 }
@@ -83,6 +83,12 @@ TEST_CASE("Stiff articulated elastic blades reproduce the rigid hinged blades (H
   const auto cases = harris::read_conditions(data + "/harris_conditions.csv");
   harris::run_settings rs;
   rs.stations = 12;
+  rs.trim = false;
+  rs.max_revolutions = 60;
+  harris::run_settings rb = rs;
+  rb.blade = blade_kind::beam;
+  rb.stiffness_scale = 100;
+  rb.elements = 8;
 #if AZIMUTH_ASAN
   const int points[] = {4};  // under the sanitizers one point: the three took 38 s there
 #else
@@ -92,17 +98,12 @@ TEST_CASE("Stiff articulated elastic blades reproduce the rigid hinged blades (H
     const auto& c = *std::find_if(cases.begin(), cases.end(), [&](const auto& x) {
       return x.sweep == "collective" && x.index == index;
     });
-    auto rigid = harris::make_solver<wake::drees>(c, foil, rs);
-    auto beam = harris::make_beam_solver<wake::drees>(c, foil, rs, 100.0, 8);
-    trim_options to = harris::trim_for(c, rigid.blade().planform(), false);
-    to.harmonic_tolerance = deg_to_rad(0.002);
-    to.max_revolutions = 60;
-    const auto r = harris::run_point(rigid, c, to);
-    const auto e = harris::run_point(beam, c, to);
-    REQUIRE(r.trim.converged);
-    REQUIRE(e.trim.converged);
-    const auto& fr = r.trim.last.flap();
-    const auto& fe = e.trim.last.flap();
+    const auto r = harris::run_point(harris::make_case(c, foil, rs), c);
+    const auto e = harris::run_point(harris::make_case(c, foil, rb), c);
+    REQUIRE(r.run.converged);
+    REQUIRE(e.run.converged);
+    const auto fr = r.flap();
+    const auto fe = e.flap();
     INFO("collective " << index << ": rigid beta0 a1 b1 = " << rad_to_deg(fr.beta0) << " "
                        << rad_to_deg(fr.a1) << " " << rad_to_deg(fr.b1) << ", beam "
                        << rad_to_deg(fe.beta0) << " " << rad_to_deg(fe.a1) << " "
@@ -111,7 +112,7 @@ TEST_CASE("Stiff articulated elastic blades reproduce the rigid hinged blades (H
     REQUIRE(std::abs(rad_to_deg(fe.a1 - fr.a1)) < 0.05);
     REQUIRE(std::abs(rad_to_deg(fe.b1 - fr.b1)) < 0.05);
     // the elastic deflections of a stiff blade are small
-    const auto& tf = e.trim.last.find("tip_flap")->h;
-    REQUIRE(std::abs(tf.beta0) < 1e-3);
+    const auto& tf = e.last().find("tip_flap")->h;
+    REQUIRE(std::abs(tf.mean) < 1e-3);
   }
 }

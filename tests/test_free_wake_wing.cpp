@@ -103,9 +103,10 @@ TEST_CASE("free wake: bound plus shed vorticity stays zero for a started wing",
     double worst = 0, scale = 0;
     wing::run_wing<vpm::winckelmans_leonard, double>(
         w, [&](const auto&, const auto& wake, const rotor_snapshot& s) {
-          const vec3 total = wake.total_vorticity(s);
+          using W = azimuth::wake::vortex_particles<vpm::winckelmans_leonard, double>;
+          const vec3 total = W::total_vorticity(wake, s);
           double sum = 0;  // sum |alpha| of the particles: the scale of the shed vorticity
-          for (std::size_t i = 0; i < wake.field().size(); ++i) sum += wake.field().alpha(i).norm();
+          for (std::size_t i = 0; i < wake.field.size(); ++i) sum += wake.field.alpha(i).norm();
           worst = std::max(worst, total.norm());
           scale = std::max(scale, sum);
         });

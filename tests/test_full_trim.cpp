@@ -150,7 +150,7 @@ TEST_CASE(
   // Glauert's momentum inflow of the trimmed thrust is the closed form's uniform lambda (total:
   // free stream through the tilted disc plus induced); four blades leave only a small 4/rev
   // thrust ripple, filtered by the inflow lag
-  const double lambda = solver.wake().lambda();
+  const double lambda = solver.wake_state().lambda();
   const auto ref = zero_flapping_trim(cts * sigma, sigma * r.a, r.gamma, 1.0, mu, lambda, r.thtw);
   const double th1c = -res.control.a1_cyclic, th1s = -res.control.b1_cyclic;
   INFO("lambda " << lambda << ": theta1c " << rad_to_deg(th1c) << " vs " << rad_to_deg(ref.theta1c)

@@ -2,10 +2,6 @@
 #include <catch2/catch.hpp>
 
 #include "azimuth/airfoil/airfoil.hpp"
-#include "azimuth/control/trim.hpp"
-#include "azimuth/integrate/odeint.hpp"
-#include "azimuth/solver/rotor_solver.hpp"
-#include "azimuth/wake/frozen.hpp"
 #include "azimuth_examples/harris_rotor.hpp"
 
 using namespace azimuth;
@@ -16,20 +12,20 @@ struct sweep_errors {
   double beta0 = 0, a1 = 0, b1 = 0, mean_b1 = 0;
 };
 
-template <class Law>
-sweep_errors collective_sweep(const airfoil::table& foil) {
+sweep_errors collective_sweep(const airfoil::table& foil, wake_kind law) {
   const std::string data = AZIMUTH_DATA_DIR;
   const auto cases = harris::read_conditions(data + "/harris_conditions.csv");
   std::vector<harris::point_result> results;
   for (const auto& c : cases) {
     if (c.sweep != "collective") continue;
-    auto solver = harris::make_solver<Law>(c, foil);
-    const trim_options to = harris::trim_for(c, solver.blade().planform(), true);
-    results.push_back(harris::run_point(solver, c, to));
-    const auto& r = results.back().trim;
+    harris::run_settings rs;
+    rs.wake = law;
+    const rotor_case k = harris::make_case(c, foil, rs);
+    results.push_back(harris::run_point(k, c));
+    const auto& r = results.back().run;
     INFO("collective case " << c.index);
     REQUIRE(r.converged);
-    REQUIRE(r.last.ct_over_sigma == Approx(*to.target_ct_over_sigma).margin(2e-5));
+    REQUIRE(r.trim.last.ct_over_sigma == Approx(*k.trim.ct_over_sigma).margin(2e-5));
   }
   const auto cmp = harris::compare_collective(results, data);
   REQUIRE(cmp.model.points == 6);
@@ -41,8 +37,8 @@ sweep_errors collective_sweep(const airfoil::table& foil) {
 TEST_CASE("Harris: uniform inflow under-predicts b1, linear (Drees) inflow recovers most of it",
           "[validation][harris]") {
   const airfoil::table foil(airfoil::read_cld(std::string(AZIMUTH_DATA_DIR) + "/23573.cld"));
-  const auto uni = collective_sweep<wake::uniform>(foil);
-  const auto drees = collective_sweep<wake::drees>(foil);
+  const auto uni = collective_sweep(foil, wake_kind::uniform);
+  const auto drees = collective_sweep(foil, wake_kind::drees);
   INFO("uniform RMS beta0 " << uni.beta0 << " a1 " << uni.a1 << " b1 " << uni.b1);
   INFO("drees   RMS beta0 " << drees.beta0 << " a1 " << drees.a1 << " b1 " << drees.b1);
   // Harris's finding: measured b1 averages 2.5 deg over the sweep; uniform inflow gives a few

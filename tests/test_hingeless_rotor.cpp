@@ -43,13 +43,14 @@ blade::elastic_blade_params hingeless(double stiffness_scale) {
   p.root = blade::blade_root::clamped;
   p.root_offset = offset;
   p.elements = 8;
-  p.mass_per_length = geometry::radial_function::constant(0.2);
-  p.section.ei_flap = 30;
-  p.section.ei_lag = 300;
+  p.section.mass_per_length = 0.2;
+  p.section.ei2 = 30;
+  p.section.ei3 = 300;
   p.section.gj = 20;
   p.section.ea = 5e6;
-  p.section.ga = 5e6;
-  p.section.inertia = vec3(0.2 * chord * chord / 12, 1e-6, 0.2 * chord * chord / 12);
+  p.section.ga2 = 5e6;
+  p.section.ga3 = 5e6;
+  p.section.inertia = {0.2 * chord * chord / 12, 1e-6, 0.2 * chord * chord / 12};
   p.stiffness_scale = stiffness_scale;
   p.omega = omega;
   p.gravity = false;
@@ -147,8 +148,8 @@ TEST_CASE("A stiff hingeless rotor is the rigid rotor with locked hinges", "[hin
     REQUIRE(m > 10.0);  // a real hub moment [N m] (20 N m in hover, 100 N m at mu = 0.2)
     REQUIRE((b.hub_moment - a.hub_moment).norm() < 1e-2 * m);
     REQUIRE(std::abs(b.hub_moment.x() - a.hub_moment.x()) < 2e-4 * m);
-    INFO("tip_flap beta0 " << tf->h.beta0 << " a1 " << tf->h.a1 << " b1 " << tf->h.b1);
-    REQUIRE(std::abs(tf->h.beta0) < 6e-4);
+    INFO("tip_flap mean " << tf->h.mean << " cos " << tf->h.cos << " sin " << tf->h.sin);
+    REQUIRE(std::abs(tf->h.mean) < 6e-4);
   }
 }
 
@@ -218,7 +219,7 @@ TEST_CASE("The periodic hover state of a hingeless rotor is the beam's steady eq
             0.01 * std::abs(w_steady));
   }
   // and the solver's tip_flap observable is that deflection (the clamped root stays level)
-  REQUIRE(res.last.find("tip_flap")->h.beta0 * radius == Approx(w_steady).epsilon(0.01));
+  REQUIRE(res.last.find("tip_flap")->h.mean * radius == Approx(w_steady).epsilon(0.01));
 
   // The stations' velocities (inertial, seen in H) are the deformed line's: their part beyond
   // the rigid rotation Omega z x r is the rate of the marched positions in the rotating frame,

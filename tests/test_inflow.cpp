@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cmath>
+#include <span>
 #include <vector>
 
 #include "azimuth/wake/frozen.hpp"
@@ -37,6 +38,33 @@ double deg(double d) {
 }
 
 }  // namespace
+
+// A frozen wake with its state and workspace, used on its own (outside a rotor_solver): the
+// model's calls with the state's values as accessors.
+template <class Law>
+struct frozen_run {
+  frozen<Law> model;
+  frozen_state st;
+  typename frozen<Law>::workspace ws;
+  frozen_run() = default;
+  explicit frozen_run(const frozen_params& p) : model(p) {}
+  void initialize(const rotor_snapshot& s) { model.initialize(st, ws, s); }
+  void induced_velocity(const rotor_snapshot& s, std::span<const vec3> p, std::span<vec3> o) {
+    model.induced_velocity(st, ws, s, p, o);
+  }
+  void advance(double dt, const rotor_snapshot& a, const rotor_snapshot& b) {
+    model.advance(st, ws, dt, a, b);
+  }
+  double lambda_0() const { return st.lambda_0; }
+  double lambda_target() const { return st.target; }
+  double ct() const { return st.ct; }
+  double kx() const { return st.kx; }
+  double ky() const { return st.ky; }
+  double chi() const { return st.chi; }
+  double psi_wind() const { return st.psi_wind; }
+  double inflow_ratio(double x, double psi) const { return model.inflow_ratio(st, x, psi); }
+  double loss_factor(double x) const { return model.loss_factor(st, x); }
+};
 
 static_assert(wake_model<frozen<uniform>>);
 static_assert(wake_model<frozen<drees>>);
@@ -197,7 +225,7 @@ TEST_CASE("linear inflow laws in the limits mu -> 0 and lambda -> 0", "[inflow][
 TEST_CASE("frozen<uniform> in hover: momentum inflow everywhere, clamped outside the disc",
           "[inflow][frozen]") {
   const double ct = 0.006;
-  frozen<uniform> w;
+  frozen_run<uniform> w;
   const rotor_snapshot s = snapshot(ct);
   w.initialize(s);
   CHECK(w.ct() == Approx(ct).epsilon(1e-14));
@@ -219,7 +247,7 @@ TEST_CASE("frozen<drees> at a Harris-like mu = 0.08", "[inflow][frozen]") {
   // Harris's model rotor (NASA CR-2008) at mu = 0.08 with CT ~ 0.008 and a small forward shaft
   // tilt: the skew angle is near 60 deg.
   const double ct = 0.008, mu = 0.08, lfs = mu * std::tan(deg(1.0));
-  frozen<drees> w;
+  frozen_run<drees> w;
   const rotor_snapshot s = snapshot(ct, mu, lfs);
   w.initialize(s);
   const double li = w.lambda_0();
@@ -253,7 +281,7 @@ TEST_CASE("frozen<drees> at a Harris-like mu = 0.08", "[inflow][frozen]") {
   SECTION("sideslip: the law's axes follow the in-plane wind") {
     rotor_snapshot side = s;
     side.freestream = vec3(0, mu * omega * radius, -lfs * omega * radius);  // wind toward +y
-    frozen<drees> ws;
+    frozen_run<drees> ws;
     ws.initialize(side);
     CHECK(ws.psi_wind() == Approx(pi / 2));
     CHECK(ws.inflow_ratio(1.0, pi / 2) == Approx(w.inflow_ratio(1.0, 0.0)).epsilon(1e-12));
@@ -268,7 +296,7 @@ TEST_CASE("frozen relaxation: exact first-order lag toward the momentum value",
   p.initial_from_thrust = false;
   p.fixed_lambda_i = 0.0;
   p.relaxation_revs = 0.5;
-  frozen<pitt_peters> w(p);
+  frozen_run<pitt_peters> w(p);
   const rotor_snapshot s = snapshot(ct, mu, lfs);
   w.initialize(s);
   CHECK(w.lambda_0() == 0.0);
@@ -295,7 +323,7 @@ TEST_CASE("frozen relaxation: exact first-order lag toward the momentum value",
   CHECK(w.kx() == Approx(15 * pi / 32 * std::tan(st.chi / 2)).epsilon(1e-12));
 
   SECTION("the lag is independent of how the time is split") {
-    frozen<pitt_peters> a(p), b(p);
+    frozen_run<pitt_peters> a(p), b(p);
     a.initialize(s);
     b.initialize(s);
     a.advance(0.3 * tau, s, s);
@@ -305,13 +333,13 @@ TEST_CASE("frozen relaxation: exact first-order lag toward the momentum value",
   SECTION("relaxation_revs = 0 follows the thrust at once; not coupled holds the fixed value") {
     frozen_params q = p;
     q.relaxation_revs = 0;
-    frozen<pitt_peters> a(q);
+    frozen_run<pitt_peters> a(q);
     a.initialize(s);
     a.advance(dt, s, s);
     CHECK(a.lambda_0() == Approx(target).epsilon(1e-14));
     q.thrust_coupled = false;
     q.fixed_lambda_i = 0.04;
-    frozen<pitt_peters> b(q);
+    frozen_run<pitt_peters> b(q);
     b.initialize(s);
     b.advance(dt, s, s);
     CHECK(b.lambda_0() == 0.04);
@@ -334,7 +362,7 @@ TEST_CASE("Prandtl tip and root loss", "[inflow][loss]") {
 
   frozen_params p;
   p.tip_loss = true;
-  frozen<uniform> w(p);
+  frozen_run<uniform> w(p);
   const double ct = 0.006;
   const rotor_snapshot s = snapshot(ct, 0, 0, nb);
   w.initialize(s);
@@ -372,7 +400,7 @@ TEST_CASE("frozen rejects invalid parameters and snapshots", "[inflow][errors]")
   p.fixed_lambda_i = NAN;
   CHECK(member([&] { frozen<drees>{p}; }) == "frozen_params.fixed_lambda_i");
 
-  frozen<drees> w;
+  frozen_run<drees> w;
   rotor_snapshot s = snapshot(0.006, 0.1);
   s.omega = 0;  // a rotor at rest (start of a spin-up) is allowed and has no inflow
   w.initialize(s);
@@ -398,7 +426,7 @@ TEST_CASE("frozen rejects invalid parameters and snapshots", "[inflow][errors]")
 
   frozen_params q;
   q.tip_loss = true;
-  frozen<uniform> t(q);
+  frozen_run<uniform> t(q);
   rotor_snapshot z = snapshot(0.006, 0, 0, 0);
   CHECK(member([&] { t.initialize(z); }) == "rotor_snapshot.number_of_blades");
 }
@@ -407,7 +435,7 @@ TEST_CASE("zero density (start-up ramp) gives CT = 0 and no inflow", "[inflow][f
   rotor_snapshot s = snapshot(0.006, 0.1);
   s.density = 0;
   s.thrust = 0;
-  frozen<drees> w;
+  frozen_run<drees> w;
   w.initialize(s);
   CHECK(w.ct() == 0.0);
   CHECK(w.lambda_0() == 0.0);

@@ -22,7 +22,8 @@ namespace {
 // also kept, so a test can compute the window statistics itself.
 struct stand_in_solver {
   struct blade_type {
-    static constexpr std::array<observable_info, 1> observables{{{"flap", true, 1.0}}};
+    static constexpr std::array<observable_info, 1> observables{
+        {{"flap", true, 1.0, observable_role::flapping}}};
     geometry::planform p;
     const geometry::planform& planform() const { return p; }
   };

@@ -198,6 +198,7 @@ TEST_CASE("linearized flap and lag frequencies match the nu formulas", "[dynamic
     blade::rigid_hinged_params p;
     p.hub.flap_hinge_offset = 0.04;
     p.hub.lag_hinge_offset = 0.04;
+    p.planform.root_cutout = 0.04;  // the strips outboard of the hinges (no loads here anyway)
     p.mass_per_length = geometry::radial_function::constant(1.0);
     p.gravity = false;
     const double ib = std::pow(1 - 0.04, 3) / 3;
@@ -216,10 +217,21 @@ TEST_CASE("linearized flap and lag frequencies match the nu formulas", "[dynamic
   }
 }
 
+TEST_CASE("a blade locked at both hinges needs no mass (one rule with the case files)",
+          "[errors]") {
+  blade::rigid_hinged_params p;
+  p.flap.locked = p.lag.locked = true;
+  p.mass_per_length = geometry::radial_function::constant(0.0);
+  CHECK_NOTHROW(blade::rigid_hinged(p));
+  p.lag.locked = false;  // a free hinge needs the blade's mass
+  CHECK_THROWS_WITH(blade::rigid_hinged(p), Catch::Contains("mass_per_length"));
+}
+
 TEST_CASE("locked degrees of freedom stay at their presets", "[dynamics]") {
   blade::rigid_hinged_params p;
   p.hub.flap_hinge_offset = 0.04;
   p.hub.lag_hinge_offset = 0.04;
+  p.planform.root_cutout = 0.04;
   p.mass_per_length = geometry::radial_function::constant(1.0);
   p.lag.locked = true;
   p.lag.preset = 0.02;
@@ -287,6 +299,25 @@ TEST_CASE("impossible geometry and parameters are rejected with the parameter's 
     p.hub.flap_hinge_offset = 0.1;
     p.hub.lag_hinge_offset = 0.05;
     expect(p, "hub.lag_hinge_offset");
+  }
+  {
+    // strips inboard of the lag hinge (the default cut-out 0 with an offset): rejected
+    auto p = base();
+    p.planform.root_cutout = 0;
+    p.hub.flap_hinge_offset = p.hub.lag_hinge_offset = 0.05;
+    expect(p, "planform.root_cutout");
+  }
+  {
+    // a flap inertia that implies a blade of tonnes (S^2 / I against the blade's mass)
+    auto p = base();
+    p.flap_first_moment = 0.5;
+    p.flap_inertia = 1e-9;
+    expect(p, "rigid_hinged_params.flap_inertia");
+  }
+  {
+    auto p = base();
+    p.flap.preset = 1e300;
+    expect(p, "rigid_hinged_params.flap.preset");
   }
   {
     auto p = base();

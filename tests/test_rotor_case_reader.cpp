@@ -130,7 +130,7 @@ TEST_CASE("a case file fills every member with SI units and radians", "[case]") 
   const auto c = io::read_rotor_case(write("base.toml", base));
   CHECK(c.title == "base");
   CHECK(c.blades == 3);
-  const auto& p = c.blade.planform;
+  const auto& p = c.blade.planform();
   CHECK(p.radius == 2.0);
   CHECK(p.root_cutout == 0.2);
   CHECK(p.chord(1.1) == Approx(0.10));
@@ -141,13 +141,13 @@ TEST_CASE("a case file fills every member with SI units and radians", "[case]") 
   REQUIRE(thin);
   CHECK(thin->lift_slope == 5.9);
   CHECK(thin->cd0 == 0.009);
-  CHECK(c.blade.hub.flap_hinge_offset == 0.05);
-  CHECK(c.blade.hub.lag_hinge_offset == 0.08);
-  CHECK_FALSE(c.blade.flap.locked);
-  CHECK(c.blade.lag.locked);
-  CHECK(c.blade.flap.spring == 120.0);
-  CHECK(c.blade.lag.damper == 3.0);
-  CHECK(c.blade.flap.preset == Approx(deg_to_rad(2.5)));
+  CHECK(c.blade.rigid()->hub.flap_hinge_offset == 0.05);
+  CHECK(c.blade.rigid()->hub.lag_hinge_offset == 0.08);
+  CHECK_FALSE(c.blade.rigid()->flap.locked);
+  CHECK(c.blade.rigid()->lag.locked);
+  CHECK(c.blade.rigid()->flap.spring == 120.0);
+  CHECK(c.blade.rigid()->lag.damper == 3.0);
+  CHECK(c.blade.rigid()->flap.preset == Approx(deg_to_rad(2.5)));
   CHECK(c.control.omega == Approx(600 * 2 * pi / 60));
   CHECK(c.flight.density == 1.1);
   CHECK(c.flight.shaft_tilt == Approx(deg_to_rad(-2.0)));
@@ -174,7 +174,7 @@ TEST_CASE("the example case of the issue reads, key for key", "[case]") {
   const auto c = io::read_rotor_case(fs::path(AZIMUTH_TEST_DIR) / "data/cases/issue_example.toml",
                                      {{}, {AZIMUTH_DATA_DIR}});
   CHECK(c.blades == 4);
-  CHECK(c.blade.lag.damper == 0.54);
+  CHECK(c.blade.rigid()->lag.damper == 0.54);
   CHECK(c.flight.gravity == 9.81);
   CHECK(c.control.b1_cyclic == Approx(deg_to_rad(-0.73)));
   CHECK(c.trim.target == trim_target::none);
@@ -331,7 +331,7 @@ TEST_CASE("a table header that cannot start a key is an error, not toml++'s asse
   const std::string fine = edit("chord = [[0.2, 0.12], [2.0, 0.08]]",
                                 "chord = [\n  [\n 0.2, 0.12],\n[ 2.0, 0.08]\n]  # [=\n") +
                            "# [[[\n";
-  CHECK(io::read_rotor_case(write("fine.toml", fine)).blade.planform.chord(1.0) ==
+  CHECK(io::read_rotor_case(write("fine.toml", fine)).blade.planform().chord(1.0) ==
         Approx(0.12 + (0.08 - 0.12) * (1.0 - 0.2) / 1.8));
   const std::string in_string = edit("title = \"base\"", "title = \"\"\"\n[=\n[[[\"\"\"");
   CHECK(io::read_rotor_case(write("string.toml", in_string)).title == "[=\n[[[");
@@ -352,9 +352,9 @@ TEST_CASE("--set overrides any key with a TOML value and names itself in errors"
   CHECK(c.control.collective == Approx(deg_to_rad(9.0)));
   CHECK(c.flight.advance_ratio(c.control.omega, 2.0) == Approx(0.12));
   CHECK(c.wake.kind == wake_kind::drees);
-  CHECK(c.blade.planform.chord(1.0) == 0.1);
+  CHECK(c.blade.planform().chord(1.0) == 0.1);
   CHECK(c.trim.target == trim_target::thrust);
-  CHECK_FALSE(c.blade.lag.locked);
+  CHECK_FALSE(c.blade.rigid()->lag.locked);
   CHECK(c.settings.aero.small_angle);
 
   auto with = [&](std::vector<std::string> sets) {
@@ -443,7 +443,6 @@ TEST_CASE("the free vortex particle wake's keys", "[case]") {
   CHECK(c.wake.double_precision);
   CHECK(c.settings.coupling.iterations == 40);
   CHECK(c.settings.coupling.relaxation == 0.4);
-  CHECK(c.settings.initial_passes == 0);  // the wake starts empty
   CHECK_FALSE(info(c.wake.kind).frozen);
 }
 
@@ -451,8 +450,8 @@ TEST_CASE("a locked (hingeless) rotor needs no [mass] table", "[case]") {
   std::string s = edit("flap = \"free\"", "flap = \"locked\"");
   s.erase(s.find("[mass]"), s.find("[operating]") - s.find("[mass]"));
   const auto c = io::read_rotor_case(write("locked.toml", s));
-  CHECK(c.blade.flap.locked);
-  CHECK(c.blade.lag.locked);
+  CHECK(c.blade.rigid()->flap.locked);
+  CHECK(c.blade.rigid()->lag.locked);
   // a free hinge needs the mass
   std::string f = base;
   f.erase(f.find("[mass]"), f.find("[operating]") - f.find("[mass]"));

@@ -136,8 +136,9 @@ TEST_CASE("the shipped cases read", "[cases]") {
 }
 
 TEST_CASE("the Harris case gives the Harris driver's flapping at collective:4", "[cases][harris]") {
-  // the driver's path: harris::make_solver and harris::run_point with its defaults (Drees inflow,
-  // trimmed to the measured thrust), as `build/examples/harris --case collective:4` runs it
+  // the driver's path: harris::make_case and harris::run_point with its defaults (Drees inflow,
+  // the collective trimmed to the measured thrust during the march), as
+  // `build/examples/harris --case collective:4` runs it
   const std::string data = AZIMUTH_DATA_DIR;
   const auto all = harris::read_conditions(data + "/harris_conditions.csv");
   harris::test_case point;
@@ -145,15 +146,13 @@ TEST_CASE("the Harris case gives the Harris driver's flapping at collective:4", 
     if (c.sweep == "collective" && c.index == 4) point = c;
   REQUIRE(point.index == 4);
   const airfoil::table foil(airfoil::read_cld(data + "/23573.cld"));
-  auto solver = harris::make_solver<wake::drees>(point, foil);
-  const auto h =
-      harris::run_point(solver, point, harris::trim_for(point, solver.blade().planform(), true));
-  REQUIRE(h.trim.converged);
+  const auto h = harris::run_point(harris::make_case(point, foil), point);
+  REQUIRE(h.run.converged);
 
   // the case file's path: the rotor driver's reader and run_rotor_case (full trim on thrust)
   const auto r = run_rotor_case(shipped("harris_collective4.toml"));
   REQUIRE(r.trim.converged);
-  const auto& a = h.trim.last.flap();
+  const auto& a = h.flap();
   const auto& b = r.trim.last.flap();
   INFO("harris driver: beta0 " << rad_to_deg(a.beta0) << " a1 " << rad_to_deg(a.a1) << " b1 "
                                << rad_to_deg(a.b1) << "; case file: beta0 " << rad_to_deg(b.beta0)
@@ -163,7 +162,7 @@ TEST_CASE("the Harris case gives the Harris driver's flapping at collective:4", 
   CHECK(rad_to_deg(std::abs(a.beta0 - b.beta0)) < 0.01);
   CHECK(rad_to_deg(std::abs(a.a1 - b.a1)) < 0.01);
   CHECK(rad_to_deg(std::abs(a.b1 - b.b1)) < 0.01);
-  CHECK(r.trim.last.ct_over_sigma == Approx(h.trim.last.ct_over_sigma).margin(5e-5));
+  CHECK(r.trim.last.ct_over_sigma == Approx(h.last().ct_over_sigma).margin(5e-5));
 }
 
 TEST_CASE("the two-bladed hover rotor's CT and CQ against blade-element momentum theory",
@@ -175,7 +174,7 @@ TEST_CASE("the two-bladed hover rotor's CT and CQ against blade-element momentum
   REQUIRE(thin);
   const hover_rotor ref{c.blades,
                         r.solidity,
-                        c.blade.planform.root_cutout / c.blade.planform.radius,
+                        c.blade.planform().root_cutout / c.blade.planform().radius,
                         c.control.collective,
                         thin->lift_slope,
                         thin->cd0};
@@ -208,7 +207,7 @@ TEST_CASE("the UH-60A forward-flight case trims to its thrust and zero hub momen
   CHECK(t.last.ct == Approx(*c.trim.ct).margin(c.trim.ct_tolerance * r.solidity));
   const double scale =
       r.solidity /
-      analysis::torque_coefficient(1.0, c.flight.density, c.control.omega, c.blade.planform.radius);
+      analysis::torque_coefficient(1.0, c.flight.density, c.control.omega, c.blade.planform().radius);
   CHECK(std::abs(t.last.hub_moment.x()) <= c.trim.moment_tolerance * scale);
   CHECK(std::abs(t.last.hub_moment.y()) <= c.trim.moment_tolerance * scale);
   CHECK(t.iterations <= 6);

@@ -4,6 +4,7 @@
 
 #include "azimuth/airfoil/thin_airfoil.hpp"
 #include "azimuth/blade/rigid_hinged.hpp"
+#include "azimuth/blade/rigid_hinged_start.hpp"
 #include "azimuth/control/trim.hpp"
 #include "azimuth/integrate/odeint.hpp"
 #include "azimuth/solver/observers.hpp"
@@ -362,6 +363,7 @@ TEST_CASE("periodicity covers every observable: a slowly settling lag delays con
   auto p = hover_blade(12);
   p.lag.locked = false;
   p.hub.flap_hinge_offset = p.hub.lag_hinge_offset = 0.1;
+  p.planform.root_cutout = 0.1;  // no strips inboard of the hinges
   p.lag.damper = 0.02;  // a few percent of critical
   controls c;
   c.collective = deg_to_rad(6);
@@ -379,12 +381,14 @@ TEST_CASE("periodicity covers every observable: a slowly settling lag delays con
   // at the stop, consecutive revolutions agree in the lag harmonics as well as the flap ones
   const auto& a = revs[revs.size() - 2];
   const auto& b = revs.back();
-  CHECK(analysis::harmonic_change(a.lag, b.lag) <= to.harmonic_tolerance);
-  CHECK(analysis::harmonic_change(a.flap, b.flap) <= to.harmonic_tolerance);
+  const auto lag = observable_role::lead_lag, flap = observable_role::flapping;
+  CHECK(analysis::harmonic_change(a.find(lag)->h, b.find(lag)->h) <= to.harmonic_tolerance);
+  CHECK(analysis::harmonic_change(a.find(flap)->h, b.find(flap)->h) <= to.harmonic_tolerance);
   // and the flap alone had settled much earlier than the stop
   std::size_t flap_settled = revs.size();
   for (std::size_t i = 1; i < revs.size(); ++i)
-    if (analysis::harmonic_change(revs[i - 1].flap, revs[i].flap) <= to.harmonic_tolerance) {
+    if (analysis::harmonic_change(revs[i - 1].find(flap)->h, revs[i].find(flap)->h) <=
+        to.harmonic_tolerance) {
       flap_settled = i + 1;
       break;
     }

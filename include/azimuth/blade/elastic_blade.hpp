@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "azimuth/blade/concepts.hpp"
+#include "azimuth/blade/detail/station_pose.hpp"
 #include "azimuth/blade/hodges_beam/hodges_beam.hpp"
 #include "azimuth/blade/hinge.hpp"
 #include "azimuth/core/error.hpp"
@@ -365,17 +366,7 @@ class elastic_blade {
   // chord, normal before pitch) turned by the root correction, and inertial velocity.
   void set_pose(const mat3& rz, const mat3& corr, const vec3& position, const mat3& axes,
                 const vec3& velocity, const blade_drive& d, std::size_t k, section_pose& o) const {
-    const auto& st = stations_[k];
-    const mat3 a = rz * corr * axes;
-    o.position = rz * position;
-    o.velocity = rz * velocity;
-    o.span = a.col(0);
-    o.chord = a.col(1);
-    o.normal = a.col(2);
-    o.pitch = d.pitch + st.twist;
-    o.chord_length = st.chord;
-    o.width = st.width;
-    o.radius = st.r;
+    detail::fill_pose(o, stations_[k], d, rz * position, rz * velocity, rz * corr * axes);
   }
 
   elastic_blade_params p_;

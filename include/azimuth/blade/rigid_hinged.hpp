@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "azimuth/blade/concepts.hpp"
+#include "azimuth/blade/detail/station_pose.hpp"
 #include "azimuth/blade/hinge.hpp"
 #include "azimuth/core/error.hpp"
 #include "azimuth/core/stage_types.hpp"
@@ -89,6 +90,10 @@ class rigid_hinged {
   explicit rigid_hinged(rigid_hinged_params p) : p_(std::move(p)) {
     p_.planform.validate();
     p_.hub.validate(p_.planform.radius);
+    require(p_.planform.root_cutout >= p_.hub.lag_hinge_offset, "planform.root_cutout",
+            "the root cut-out (", p_.planform.root_cutout,
+            " m) must be at or outboard of the lag hinge (", p_.hub.lag_hinge_offset,
+            " m): a strip inboard of the hinge would sit on the hub side of it");
     validate_hinge(p_.flap, "rigid_hinged_params.flap");
     validate_hinge(p_.lag, "rigid_hinged_params.lag");
     stations_ = p_.planform.make_stations();
@@ -157,16 +162,7 @@ class rigid_hinged {
       const vec3 pr = g.lag_hinge + sk * g.axis;  // rotating frame
       const vec3 vr = d.omega * vec3(-pr.y(), pr.x(), 0) + (g.dhinge_db + sk * g.daxis_db) * bd +
                       sk * g.daxis_dz * zd;
-      auto& o = out[k];
-      o.position = rz * pr;
-      o.velocity = rz * vr;
-      o.span = axes.col(0);
-      o.chord = axes.col(1);
-      o.normal = axes.col(2);
-      o.pitch = d.pitch + st.twist;
-      o.chord_length = st.chord;
-      o.width = st.width;
-      o.radius = st.r;
+      detail::fill_pose(out[k], st, d, rz * pr, rz * vr, axes);
     }
   }
 
@@ -347,12 +343,29 @@ class rigid_hinged {
       require_positive(*p_.flap_inertia, "rigid_hinged_params.flap_inertia");
       m.second_moment = *p_.flap_inertia - 2 * a * m.first_moment - m.mass * a * a;
     }
+    m_ = m;
+    // a blade locked at both hinges does not move: its mass does not enter (the loads are
+    // aerodynamic; docs/rotor_cases.md, [mass])
+    if (p_.flap.locked && p_.lag.locked) return;
     require(m.second_moment > 0, "rigid_hinged_params.mass_per_length",
             "the blade needs a positive inertia about its hinges (got ", m.second_moment,
             " kg m^2)");
     require(m.first_moment > 0, "rigid_hinged_params.mass_per_length",
             "the blade needs mass outboard of the hinges (first moment ", m.first_moment, " kg m)");
-    m_ = m;
+    // measured moments consistent with the blade's mass: S and I of a real distribution imply a
+    // mass of at least S^2 / I (all of it at the radius of gyration); more than 10 times the
+    // mass from mass_per_length is a typing error (an inertia in the wrong unit)
+    if (p_.flap_first_moment || p_.flap_inertia) {
+      const auto f = moments_about_flap_hinge();
+      const double implied = sq(f.first_moment) / f.second_moment;
+      require(implied <= 10 * f.mass || f.mass == 0,
+              p_.flap_inertia ? "rigid_hinged_params.flap_inertia"
+                              : "rigid_hinged_params.flap_first_moment",
+              "the flap moments S_beta = ", f.first_moment, " kg m and I_beta = ", f.second_moment,
+              " kg m^2 imply a blade of at least S^2/I = ", implied,
+              " kg, more than 10 times the blade's mass from mass_per_length (", f.mass,
+              " kg): check their units");
+    }
   }
 
   rigid_hinged_params p_;

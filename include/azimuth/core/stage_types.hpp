@@ -35,6 +35,20 @@ struct section_load {
   vec3 induced = vec3::Zero();    ///< wake-induced velocity used at this station (H frame) [m/s]
 };
 
+/// Saves or restores a section pose (core/archive.hpp).
+template <class Ar>
+void serialize(Ar& ar, section_pose& p) {
+  ar("position", p.position);
+  ar("velocity", p.velocity);
+  ar("span", p.span);
+  ar("chord", p.chord);
+  ar("normal", p.normal);
+  ar("pitch", p.pitch);
+  ar("chord_length", p.chord_length);
+  ar("width", p.width);
+  ar("radius", p.radius);
+}
+
 /// Saves or restores a section load (core/archive.hpp).
 template <class Ar>
 void serialize(Ar& ar, section_load& l) {
@@ -95,5 +109,25 @@ struct rotor_snapshot {
   double thrust = 0;               ///< rotor thrust along +z_H [N]
   std::vector<blade_snapshot> blades;
 };
+
+/// Saves or restores a blade's snapshot (core/archive.hpp).
+template <class Ar>
+void serialize(Ar& ar, blade_snapshot& b) {
+  ar("poses", b.poses);
+  ar("loads", b.loads);
+}
+
+/// Saves or restores a rotor snapshot (core/archive.hpp).
+template <class Ar>
+void serialize(Ar& ar, rotor_snapshot& s) {
+  ar("time", s.time);
+  ar("omega", s.omega);
+  ar("radius", s.radius);
+  ar("number_of_blades", s.number_of_blades);
+  ar("density", s.density);
+  ar("freestream", s.freestream);
+  ar("thrust", s.thrust);
+  ar("blades", s.blades);
+}
 
 }  // namespace azimuth

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -257,6 +259,26 @@ inline std::array<geometry::radial_function, 3> read_radial3(toml_table_reader& 
   return out;
 }
 
+// A value as text: numbers in their shortest exact form (0.0582, not 0.058200000000000002),
+// strings quoted, arrays element by element.
+inline std::string value_text(const toml::node& v) {
+  if (const toml::array* a = v.as_array()) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < a->size(); ++i) s += (i ? ", " : "") + value_text(*a->get(i));
+    return s + "]";
+  }
+  if (v.is_floating_point()) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, *v.value<double>());
+    return std::string(buf, r.ptr);
+  }
+  if (v.is_integer()) return std::to_string(*v.value<std::int64_t>());
+  if (v.is_string()) return "\"" + *v.value<std::string>() + "\"";
+  std::ostringstream os;
+  v.visit([&](const auto& x) { os << x; });
+  return os.str();
+}
+
 // Every key of the document (dotted) with its value as TOML text, depth first in file order.
 inline void flatten(const toml::table& t, const std::string& prefix,
                     std::vector<std::pair<std::string, std::string>>& out) {
@@ -266,12 +288,7 @@ inline void flatten(const toml::table& t, const std::string& prefix,
       flatten(*sub, key, out);
       continue;
     }
-    std::ostringstream os;
-    if (const toml::array* a = v.as_array())
-      os << *a;
-    else
-      v.visit([&](const auto& x) { os << x; });
-    out.emplace_back(key, os.str());
+    out.emplace_back(key, value_text(v));
   }
 }
 

@@ -54,10 +54,12 @@ struct rotor_state {
   controls control;                ///< the controls flown from now on
   std::vector<BladeState> blades;  ///< one per blade
   WakeState wake;                  ///< the wake's state
-  /// Every blade's section loads at `time` (the snapshot the wake advances with) and those of the
+  /// The snapshot at `time` (poses and loads: what the wake advances with and the next step
+  /// starts from, evaluated with the controls of that instant) and every blade's loads of the
   /// last evaluation inside a step (the circulation solve's first guess at the next stages), so
   /// that a restored run repeats the uninterrupted one to round-off.
-  std::vector<std::vector<section_load>> loads, warm_start;
+  rotor_snapshot snapshot;
+  std::vector<std::vector<section_load>> warm_start;
 };
 
 /// Saves or restores a rotor_state (core/archive.hpp).
@@ -68,7 +70,7 @@ void serialize(Ar& ar, rotor_state<B, W>& s) {
   ar("control", s.control);
   ar("blades", s.blades);
   ar("wake", s.wake);
-  ar("loads", s.loads);
+  ar("snapshot", s.snapshot);
   ar("warm_start", s.warm_start);
 }
 
@@ -136,8 +138,7 @@ class rotor_solver {
 
   /// A copy of the running state (time, step, controls, blades, wake, loads).
   state_type save_state() const {
-    state_type s{t_, step_, controls_, states_, wake_state_, {}, {}};
-    for (const auto& b : snap_.blades) s.loads.push_back(b.loads);
+    state_type s{t_, step_, controls_, states_, wake_state_, snap_, {}};
     for (const auto& b : stage_.blades) s.warm_start.push_back(b.loads);
     return s;
   }
@@ -150,22 +151,22 @@ class rotor_solver {
             "the state has ", s.blades.size(), " blades, the rotor ", nb_);
     require_finite(s.time, "rotor_state.time");
     require(s.step >= 0, "rotor_state.step", "must be >= 0, got ", s.step);
-    require(s.loads.size() == s.blades.size() &&
+    require(s.snapshot.blades.size() == s.blades.size() &&
                 (s.warm_start.empty() || s.warm_start.size() == s.blades.size()),
-            "rotor_state.loads", "needs the loads of every blade");
+            "rotor_state.snapshot", "needs the poses and loads of every blade");
+    for (std::size_t k = 0; k < s.blades.size(); ++k)
+      require(s.snapshot.blades[k].poses.size() == blade_.section_count() &&
+                  s.snapshot.blades[k].loads.size() == blade_.section_count(),
+              "rotor_state.snapshot", "blade ", k + 1, " has ",
+              s.snapshot.blades[k].poses.size(), " stations in the state, ",
+              blade_.section_count(), " in the rotor");
     set_controls(s.control);
     t_ = s.time;
     step_ = s.step;
     states_ = s.blades;
     wake_state_ = s.wake;
     coupling_ = {};
-    build_snapshot(snap_, t_, /*loads=*/false);
-    for (std::size_t k = 0; k < snap_.blades.size(); ++k) {
-      require(s.loads[k].size() == snap_.blades[k].poses.size(), "rotor_state.loads",
-              "blade ", k + 1, " has ", s.loads[k].size(), " stations in the state, ",
-              snap_.blades[k].poses.size(), " in the rotor");
-      snap_.blades[k].loads = s.loads[k];
-    }
+    snap_ = s.snapshot;
     integrate_loads(snap_);
     stage_.blades.resize(s.warm_start.size());
     for (std::size_t k = 0; k < s.warm_start.size(); ++k) stage_.blades[k].loads = s.warm_start[k];
@@ -213,6 +214,8 @@ class rotor_solver {
   const Wake& wake() const noexcept { return wake_; }
   /// The wake's state at the current time (e.g. the particles of a free wake).
   const wake_state_type& wake_state() const noexcept { return wake_state_; }
+  /// The wake's scratch (diagnostics a wake keeps there, e.g. call counts of a test wake).
+  const typename Wake::workspace& wake_workspace() const noexcept { return wake_ws_; }
   const Airfoil& airfoil() const noexcept { return airfoil_; }
   const controls& control() const noexcept { return controls_; }
   /// Changes the controls from now on (e.g. by a trim loop).

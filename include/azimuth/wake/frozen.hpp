@@ -247,6 +247,12 @@ class frozen {
     }
   }
 
+  /// The state at the start without the rotor's loads: lambda_0 from the snapshot's thrust
+  /// (momentum) or fixed_lambda_i (a wake used on its own, outside a rotor_solver).
+  void initialize(state& st, workspace& ws, const rotor_snapshot& s) const {
+    initialize(st, ws, s, [&s](const state&) -> const rotor_snapshot& { return s; });
+  }
+
   /// Induced velocity [m/s] in H at points [m] in H: out[i] = -lambda_i(x, psi) Omega R z_H.
   /// Uses the snapshot only for Omega R (and its checks). Throws parameter_error when the spans
   /// differ in size or the snapshot has omega < 0 or radius <= 0. A rotor at rest (omega == 0,
