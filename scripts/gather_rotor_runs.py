@@ -9,7 +9,9 @@ revolution. Name the files after their overrides, KEY=VALUE pairs joined by "__"
 and this script turns each pair into a column, takes each run's last row (its final, trimmed
 revolution), and adds `revolutions` (rows written) and `file`. A run that stopped early (a
 divergence, a node that died) keeps its valid rows: its last row has converged = 0, so the
-table says so. Sorted by the override columns.
+table says so. Sorted by the override columns (a run without a column's override first, then
+numbers by value, then words), so a folder may hold sweeps over different keys; the table has
+every column any run wrote (empty where a run has none).
 
     scripts/gather_rotor_runs.py runs/*.csv --out sweep.csv
 
@@ -38,11 +40,21 @@ def last_row(path):
     return rows[-1] if rows else None, len(rows)
 
 
-def number(text):
+def sort_key(text):
+    """Orders override values of one column: missing first, then numbers by value, then text.
+
+    The key is a tuple whose first entry is the kind (0 missing, 1 number, 2 text), so values
+    of different kinds never meet in a comparison (a column that holds numbers in one sweep and
+    words in another, or that one sweep of the folder does not have)."""
+    if text is None or text == "":
+        return (0, 0.0, "")
     try:
-        return float(text)
+        v = float(text)
     except ValueError:
-        return text
+        return (2, 0.0, text)
+    if v != v:  # NaN sorts with the text, by its spelling
+        return (2, 0.0, text)
+    return (1, v, "")
 
 
 def main():
@@ -64,8 +76,13 @@ def main():
         runs.append((o, row, n, path))
     if not runs:
         sys.exit("gather_rotor_runs: no run with a finished revolution")
-    columns = list(runs[0][1].keys())
-    runs.sort(key=lambda r: [number(r[0].get(k, "")) for k in keys])
+    # every run's CSV columns, in order of first appearance (sweeps may write different ones)
+    columns = []
+    for r in runs:
+        for c in r[1].keys():
+            if c is not None and c not in columns:  # None: fields beyond the header
+                columns.append(c)
+    runs.sort(key=lambda r: [sort_key(r[0].get(k)) for k in keys])
     with open(a.out, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(keys + columns + ["revolutions", "file"])

@@ -127,3 +127,12 @@ foreach(isa IN LISTS AZIMUTH_TEST_ISA_VARIANTS)
 endforeach()
 
 add_subdirectory(packaging)
+
+# scripts/gather_rotor_runs.py on a made-up folder of two sweeps (tests/test_gather_rotor_runs.py),
+# where Python 3 is installed
+find_program(AZIMUTH_PYTHON3 NAMES python3 PATHS /usr/bin)
+if(AZIMUTH_PYTHON3)
+  add_test(NAME test_gather_rotor_runs
+           COMMAND ${AZIMUTH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_gather_rotor_runs.py
+                   ${PROJECT_SOURCE_DIR}/scripts/gather_rotor_runs.py)
+endif()
