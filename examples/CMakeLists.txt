@@ -133,4 +133,36 @@ if(AZIMUTH_BUILD_TESTS)
              COMMAND beam ${PROJECT_SOURCE_DIR}/tests/data/beam/unknown_key.toml)
     set_tests_properties(example_beam_bad_case PROPERTIES WILL_FAIL TRUE)
   endif()
+  # Command-line errors exit with status 2 (azimuth_examples/cli_exit.hpp), --help with 0.
+  set(azimuth_cli_checks)
+  if(TARGET beam)
+    list(APPEND azimuth_cli_checks "beam|--no-such-option"
+         "beam|${CMAKE_CURRENT_SOURCE_DIR}/beam/cases/a_elastica.toml|extra"
+         "beam|--csv" "beam")
+  endif()
+  if(TARGET wing)
+    list(APPEND azimuth_cli_checks "wing|--planform|round" "wing|--aspect-ratio|x")
+  endif()
+  if(TARGET vortex_ring)
+    list(APPEND azimuth_cli_checks "vortex_ring|--kernel|nonsense" "vortex_ring|--particles|0")
+  endif()
+  if(TARGET hover)
+    list(APPEND azimuth_cli_checks "hover|--deg-per-step|7" "hover|--no-such-option")
+  endif()
+  set(azimuth_cli_index 0)
+  foreach(check IN LISTS azimuth_cli_checks)
+    string(REPLACE "|" ";" args "${check}")
+    list(POP_FRONT args driver)
+    math(EXPR azimuth_cli_index "${azimuth_cli_index} + 1")
+    add_test(NAME example_${driver}_usage_${azimuth_cli_index}
+             COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:${driver}>;${args}" -DSTATUS=2
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exit_status.cmake)
+  endforeach()
+  foreach(driver IN ITEMS beam wing vortex_ring hover)
+    if(TARGET ${driver})
+      add_test(NAME example_${driver}_help
+               COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:${driver}>;--help" -DSTATUS=0
+                       -DEXPECT=Usage -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exit_status.cmake)
+    endif()
+  endforeach()
 endif()

@@ -15,6 +15,7 @@
 #include "azimuth/airfoil/airfoil.hpp"
 #include "azimuth/io/csv.hpp"
 #include "azimuth/wake/free_wake_vtk.hpp"
+#include "azimuth_examples/cli_exit.hpp"
 #include "azimuth_examples/data_dir.hpp"
 #include "azimuth_examples/harris_rotor.hpp"
 #include "azimuth_examples/hover.hpp"
@@ -68,7 +69,7 @@ int main(int argc, char** argv) {
   app.add_option("--vtk", vtk, "write the final wake for ParaView into DIR");
   app.add_option("--data", data, "data directory")->check(CLI::ExistingDirectory);
   app.add_flag("--progress", progress, "progress on stderr");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = azimuth_examples::parse_command_line(app, argc, argv)) return *rc;
   try {
     const double n = 360.0 / deg_per_step;
     if (std::abs(n - std::round(n)) > 1e-9)
@@ -210,7 +211,7 @@ int main(int argc, char** argv) {
     }
     return 0;
   } catch (const CLI::Error& e) {
-    return app.exit(e);
+    return azimuth_examples::cli_exit(app, e);
   } catch (const azimuth::error& e) {
     std::fprintf(stderr, "hover: error: %s\n", e.what());
     return 1;

@@ -25,6 +25,7 @@
 #include "azimuth/wake/vortex_particles/dynamics.hpp"
 #include "azimuth/wake/vortex_particles/kernels.hpp"
 #include "azimuth/wake/vortex_particles/particle_field.hpp"
+#include "azimuth_examples/cli_exit.hpp"
 
 namespace {
 
@@ -286,8 +287,8 @@ int main(int argc, char** argv) {
     if (o.kernel == "winckelmans_leonard") return dispatch_evaluator<vpm::winckelmans_leonard>(o);
     if (o.kernel == "gaussian") return dispatch_evaluator<vpm::gaussian>(o);
     return dispatch_evaluator<vpm::rosenhead_moore>(o);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+  } catch (const CLI::Error& e) {
+    return azimuth_examples::cli_exit(app, e);
   } catch (const azimuth::error& e) {
     std::cerr << "vortex_ring: " << e.what() << "\n";
     return 1;

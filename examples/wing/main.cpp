@@ -7,6 +7,7 @@
 #include <string>
 
 #include "azimuth/io/csv.hpp"
+#include "azimuth_examples/cli_exit.hpp"
 #include "azimuth_examples/wing.hpp"
 
 using namespace azimuth;
@@ -42,7 +43,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   app.add_option("--csv", csv, "one row per step: step,distance_chords,cl,cdi,particles");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = azimuth_examples::parse_command_line(app, argc, argv)) return *rc;
   try {
     std::optional<io::csv_writer> out;
     if (!csv.empty())
