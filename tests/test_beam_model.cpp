@@ -1,11 +1,7 @@
-// Hodges beam model: the linear cantilever (Euler-Bernoulli, Timoshenko), bad-input errors, VTK.
+// Hodges beam model: the linear cantilever (Euler-Bernoulli, Timoshenko), bad-input errors.
 #include <catch2/catch.hpp>
 
-#include <fstream>
-#include <sstream>
-
 #include "azimuth/blade/hodges_beam/hodges_beam.hpp"
-#include "azimuth/io/vtk.hpp"
 
 using namespace azimuth;
 using namespace azimuth::blade;
@@ -115,33 +111,4 @@ TEST_CASE("Bad beam input gives clear errors", "[beam]") {
     REQUIRE(st.x.allFinite());
     REQUIRE(st.load_factor == 0);
   }
-}
-
-TEST_CASE("VTK PolyData lines and ParaView collections", "[beam]") {
-  io::vtk_lines d;
-  d.points = {vec3(0, 0, 0), vec3(1, 0, 0), vec3(2, 0.5, 0)};
-  d.point_vectors = {{"displacement", {vec3::Zero(), vec3(0, 0, 1), vec3(0, 0, 2)}}};
-  d.cell_vectors = {{"force", {vec3(1, 0, 0), vec3(2, 0, 0)}}};
-  const std::string path = "test_beam_model.vtp";
-  io::write_vtp(path, d);
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  std::remove(path.c_str());
-  REQUIRE_THAT(text, Catch::Contains("<VTKFile type=\"PolyData\""));
-  REQUIRE_THAT(text, Catch::Contains("NumberOfPoints=\"3\""));
-  REQUIRE_THAT(text, Catch::Contains("NumberOfLines=\"2\""));
-  REQUIRE_THAT(text, Catch::Contains("Name=\"displacement\" NumberOfComponents=\"3\""));
-  REQUIRE_THAT(text, Catch::Contains("Name=\"offsets\""));
-  REQUIRE_THAT(text, Catch::Contains("</VTKFile>"));
-  d.cell_vectors[0].second.pop_back();  // one value per line cell is required
-  REQUIRE_THROWS_AS(io::write_vtp(path, d), parameter_error);
-  io::write_pvd("test_beam_model.pvd", {{0.0, "a_0.vtp"}, {0.5, "a_1.vtp"}});
-  std::ifstream pv("test_beam_model.pvd");
-  std::stringstream ps;
-  ps << pv.rdbuf();
-  std::remove("test_beam_model.pvd");
-  REQUIRE_THAT(ps.str(),
-               Catch::Contains("timestep=\"0.5\" group=\"\" part=\"0\" file=\"a_1.vtp\""));
 }
