@@ -158,8 +158,9 @@ TEST_CASE("C81 reference file: > 9 Mach numbers and different grids per coeffici
 
 TEST_CASE("C81 round trip with separate grids and continuation lines") {
   std::mt19937 rng(99);
-  std::uniform_real_distribution<double> v(-3.0, 3.0);
-  const auto grid = [&](std::size_t na, std::size_t nm, double a0, double da) {
+  // values within the plausible bounds (|CL| <= 5, 0 <= CD <= 3, |CM| <= 2)
+  std::uniform_real_distribution<double> vl(-3.0, 3.0), vd(0.0, 2.5), vm(-1.5, 1.5);
+  const auto grid = [&](std::size_t na, std::size_t nm, double a0, double da, auto& v) {
     coefficient_grid g;
     for (std::size_t i = 0; i < na; ++i) g.alpha.push_back(deg_to_rad(a0 + da * i));
     for (std::size_t j = 0; j < nm; ++j) g.mach.push_back(0.05 * j);
@@ -168,9 +169,9 @@ TEST_CASE("C81 round trip with separate grids and continuation lines") {
   };
   table_data d;
   d.name = "a name longer than thirty characters, truncated";
-  d.cl = grid(40, 19, -180.0, 9.0);  // 19 Mach: two continuation lines per row
-  d.cd = grid(7, 9, -30.0, 10.0);    // exactly 9: no continuation
-  d.cm = grid(3, 10, -2.5, 2.5);     // 10: one value on the continuation line
+  d.cl = grid(40, 19, -180.0, 9.0, vl);  // 19 Mach: two continuation lines per row
+  d.cd = grid(7, 9, -30.0, 10.0, vd);    // exactly 9: no continuation
+  d.cm = grid(3, 10, -2.5, 2.5, vm);     // 10: one value on the continuation line
   const fs::path p = scratch("grids.c81");
   write_c81(d, p);
   const table_data r = read_c81(p, c81_format::fixed);

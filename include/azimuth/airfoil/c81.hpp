@@ -120,6 +120,7 @@ class c81_fixed_parser {
       const std::string what_row =
           name + " row " + std::to_string(i + 1) + " of " + std::to_string(na);
       std::string line = in_.require_line(what_row);
+      if (i == 0) first_row_line = in_.line();
       const double a = field(line, 0, "alpha [deg] of " + what_row);
       if (!g.alpha.empty() && !(a > g.alpha.back()))
         in_.fail(name + " angles must be strictly increasing: expected more than " +
@@ -135,10 +136,15 @@ class c81_fixed_parser {
         }
         first = false;
         const std::size_t k = std::min<std::size_t>(9, nm - j);
-        for (std::size_t f = 0; f < k; ++f, ++j)
-          rows.push_back(field(line, 7 + 7 * f, [&] {
+        for (std::size_t f = 0; f < k; ++f, ++j) {
+          const double v = field(line, 7 + 7 * f, [&] {
             return name + " value at alpha " + fmt(a) + " deg, Mach " + fmt(g.mach[j]);
-          }));
+          });
+          if (const auto why = implausible_coefficient(name[1], v); !why.empty())
+            in_.fail("expected a plausible " + name + " value at alpha " + fmt(a) + " deg, Mach " +
+                     fmt(g.mach[j]) + " in " + columns(7 + 7 * f, 7) + ", found " + why);
+          rows.push_back(v);
+        }
         require_end(line, 7 + 7 * k, what_row);
       }
     }
@@ -146,6 +152,8 @@ class c81_fixed_parser {
     g.values = mach_major(rows, na, nm);
     return g;
   }
+
+  std::size_t first_row_line = 0;  ///< line of the first alpha row of the last block read
 
  private:
   line_reader& in_;
@@ -222,15 +230,23 @@ class c81_free_parser {
         in_.fail(name + " angles must be strictly increasing: expected more than " +
                  fmt(g.alpha.back()) + " deg, found " + fmt(a) + " deg");
       check_file_alpha(in_, a, what);
+      if (i == 0) first_row_line = in_.line();
       g.alpha.push_back(a);
-      for (std::size_t j = 0; j < nm; ++j)
-        rows.push_back(number(
-            [&] { return name + " value at alpha " + fmt(a) + " deg, Mach " + fmt(g.mach[j]); }));
+      for (std::size_t j = 0; j < nm; ++j) {
+        const double v = number(
+            [&] { return name + " value at alpha " + fmt(a) + " deg, Mach " + fmt(g.mach[j]); });
+        if (const auto why = implausible_coefficient(name[1], v); !why.empty())
+          in_.fail("expected a plausible " + name + " value at alpha " + fmt(a) + " deg, Mach " +
+                   fmt(g.mach[j]) + ", found " + why);
+        rows.push_back(v);
+      }
     }
     for (double& x : g.alpha) x = deg_to_rad(x);
     g.values = mach_major(rows, na, nm);
     return g;
   }
+
+  std::size_t first_row_line = 0;  ///< line of the first alpha of the last block read
 
   // Fails if anything but blanks follows.
   void require_end() {
@@ -283,7 +299,10 @@ inline void c81_check_counts(const line_reader& in, const long (&n)[6]) {
 /// of a free reading says why line 1 was not taken for a fixed header.
 ///
 /// The three blocks keep their own grids. Alpha [deg] must lie within +-180 deg, Mach >= 0, both
-/// strictly increasing, every number finite; nothing but blank lines may follow the CM block.
+/// strictly increasing, every number finite, the coefficients within the plausible bounds of
+/// table.hpp (|CL| <= max_abs_cl, 0 <= CD <= max_cd, |CM| <= max_abs_cm), a CL angle axis must not
+/// look like radians (detail::radians_for_degrees: refused at the first CL row); nothing but
+/// blank lines may follow the CM block.
 /// Every error throws azimuth::file_error with `name` (the file), the 1-based line (one past the
 /// last line for a truncated file) and what was expected versus found. Memory grows with the
 /// numbers read, not with the counts of the header.
@@ -338,9 +357,16 @@ inline table_data read_c81(std::istream& stream, const std::string& name,
   try {
     detail::c81_check_counts(in, n);
     const auto u = [&](std::size_t k) { return static_cast<std::size_t>(n[k]); };
+    // radians written where the format holds degrees: refused at the first CL row
+    const auto check_radians = [&](std::size_t line) {
+      if (const auto why = detail::radians_for_degrees(d.cl.alpha, d.cl.mach, d.cl.values);
+          !why.empty())
+        throw file_error(in.file(), line, why + " (C81 holds degrees)");
+    };
     if (format == c81_format::fixed) {
       detail::c81_fixed_parser p(in);
       d.cl = p.block(u(0), u(1), "CL");
+      check_radians(p.first_row_line);
       d.cd = p.block(u(2), u(3), "CD");
       d.cm = p.block(u(4), u(5), "CM");
       std::string rest;
@@ -350,6 +376,7 @@ inline table_data read_c81(std::istream& stream, const std::string& name,
     } else {
       detail::c81_free_parser p(in);
       d.cl = p.block(u(0), u(1), "CL");
+      check_radians(p.first_row_line);
       d.cd = p.block(u(2), u(3), "CD");
       d.cm = p.block(u(4), u(5), "CM");
       p.require_end();

@@ -69,7 +69,10 @@ inline void require_increasing(const line_reader& in, const std::vector<double>&
 /// Blank lines after the last block are allowed, anything else there is an error. All three
 /// coefficients share one grid; angles are converted to radians. CL is returned as written
 /// (Harris's table is already scaled to his lift slope, so table{read_cld(p)} needs no
-/// lift_scale). Angles must lie within +-180 deg, Mach numbers be >= 0. Every error throws
+/// lift_scale). Angles must lie within +-180 deg, Mach numbers be >= 0, coefficients within the
+/// plausible bounds of table.hpp (|CL| <= max_abs_cl, 0 <= CD <= max_cd, |CM| <= max_abs_cm), and
+/// an angle axis that looks like radians (detail::radians_for_degrees) is refused at the line of
+/// the angles. Every error throws
 /// azimuth::file_error with `name` (the file), the 1-based line and what was expected versus
 /// found. Memory grows with the numbers read, not with the counts of line 3.
 inline table_data read_cld(std::istream& stream, const std::string& name) {
@@ -95,6 +98,7 @@ inline table_data read_cld(std::istream& stream, const std::string& name) {
   for (double m : mach) detail::check_file_mach(in, m, "Mach numbers");
   in.require_line("the comment line before the angles");
   std::vector<double> alpha_deg = detail::read_number_list(in, n_alpha, "angles [deg]");
+  const std::size_t angles_line = in.line();
   detail::require_increasing(in, alpha_deg, "the angles");
   detail::check_file_alpha(in, alpha_deg.front(), "angles");
   detail::check_file_alpha(in, alpha_deg.back(), "angles");
@@ -138,6 +142,9 @@ inline table_data read_cld(std::istream& stream, const std::string& name) {
           in.fail("expected a finite number " + what() + ", found " + detail::quote(t[k]));
         v[k] = *x;
       }
+      for (int k = 0; k < 3; ++k)
+        if (const auto why = detail::implausible_coefficient("LDM"[k], v[k]); !why.empty())
+          in.fail("expected plausible " + what() + ", found " + why);
       cl.push_back(v[0]);
       cd.push_back(v[1]);
       cm.push_back(v[2]);
@@ -149,6 +156,8 @@ inline table_data read_cld(std::istream& stream, const std::string& name) {
       in.fail("expected the end of the file after " + std::to_string(n_mach) + " Mach blocks of " +
               std::to_string(n_alpha) + " lines, found " + detail::quote(rest));
 
+  if (const auto why = detail::radians_for_degrees(alpha, mach, cl); !why.empty())
+    throw file_error(in.file(), angles_line, why + " (the .cld format holds degrees)");
   d.cl = {alpha, mach, std::move(cl)};
   d.cd = {alpha, mach, std::move(cd)};
   d.cm = {std::move(alpha), std::move(mach), std::move(cm)};

@@ -27,6 +27,10 @@ class any_airfoil {
   [[nodiscard]] airfoil::coefficients coefficients(double alpha, double mach) const {
     return std::visit([&](const auto& a) { return a.coefficients(alpha, mach); }, v_);
   }
+  /// The Mach range of the policy it holds (thin_airfoil::mach_range, table::mach_range).
+  [[nodiscard]] mach_interval mach_range() const {
+    return std::visit([](const auto& a) { return mach_interval(a.mach_range()); }, v_);
+  }
   /// The thin airfoil, or nullptr when this is a table.
   [[nodiscard]] const thin_airfoil* thin() const noexcept { return std::get_if<thin_airfoil>(&v_); }
   /// The table, or nullptr when this is a thin airfoil.
@@ -36,7 +40,7 @@ class any_airfoil {
   std::variant<thin_airfoil, table> v_;
 };
 
-static_assert(airfoil_model<any_airfoil>);
+static_assert(airfoil_model<any_airfoil> && mach_ranged_airfoil<any_airfoil>);
 
 /// Airfoils along the blade: section i applies from `start(i)` [m] (inclusive) to the next start;
 /// the first also applies inboard of its start, the last out to the tip. No blending between
@@ -66,6 +70,10 @@ class radial_distribution {
   [[nodiscard]] airfoil::coefficients coefficients(double alpha, double mach, double r) const {
     return sections_[index(r)].coefficients(alpha, mach);
   }
+  /// The Mach range of the section that applies at radius r [m] (airfoil::mach_range of it).
+  [[nodiscard]] mach_interval mach_range(double r) const {
+    return airfoil::mach_range(sections_[index(r)]);
+  }
   /// Index of the section that applies at radius r [m].
   [[nodiscard]] std::size_t index(double r) const noexcept {
     std::size_t i = 0;
@@ -82,6 +90,7 @@ class radial_distribution {
 };
 
 static_assert(radial_airfoil_model<radial_distribution<>> &&
-              section_airfoil_model<radial_distribution<>>);
+              section_airfoil_model<radial_distribution<>> &&
+              mach_ranged_radial_airfoil<radial_distribution<>>);
 
 }  // namespace azimuth::airfoil

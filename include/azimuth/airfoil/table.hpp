@@ -75,6 +75,69 @@ struct coefficient_grid {
   }
 };
 
+/// Plausible section coefficients: a table (read from a file or built in code) with a value
+/// beyond these bounds is refused (docs/airfoils.md §3). |CL| <= 5 (multi-element high-lift
+/// sections reach about 4.5), 0 <= CD <= 3 (a flat plate normal to the flow: 2; drag is never
+/// negative), |CM| <= 2 (a flat plate in reverse flow about the quarter chord: about 1).
+inline constexpr double max_abs_cl = 5.0;
+inline constexpr double max_cd = 3.0;  ///< see max_abs_cl; the lower bound of CD is 0
+inline constexpr double max_abs_cm = 2.0;  ///< see max_abs_cl
+
+/// An angle axis read as degrees that spans no more than this [deg] (2 pi: the span of any axis in
+/// radians within +-180 deg) while the lift changes faster than `max_lift_slope_per_deg` per
+/// degree on average over it is taken for radians written where degrees are expected, and refused.
+inline constexpr double radian_axis_span_deg = 2.0 * pi;
+/// 0.5 per degree (28.6 per radian): 4.5 times the thin-airfoil slope 2 pi, beyond any attached
+/// flow even with Prandtl-Glauert's factor at Mach 0.97; the same table in radians read as degrees
+/// shows 57.3 times its slope (about 6 per "degree").
+inline constexpr double max_lift_slope_per_deg = 0.5;
+
+namespace detail {
+
+/// Empty when `v` is a plausible value of coefficient `which` ('L', 'D' or 'M' for CL, CD, CM),
+/// else why it is not (for the readers' and the table's errors).
+inline std::string implausible_coefficient(char which, double v) {
+  using azimuth::detail::fmt;
+  if (which == 'D') {
+    if (v < 0) return "CD = " + fmt(v) + " is negative (drag must be >= 0)";
+    if (v > max_cd) return "CD = " + fmt(v) + " is beyond the plausible " + fmt(max_cd);
+    return {};
+  }
+  const double lim = which == 'L' ? max_abs_cl : max_abs_cm;
+  if (!(std::abs(v) <= lim))
+    return std::string(which == 'L' ? "CL" : "CM") + " = " + fmt(v) +
+           " is beyond the plausible range [-" + fmt(lim) + ", " + fmt(lim) + "]";
+  return {};
+}
+
+/// Empty unless the CL grid looks like an angle axis in radians read as degrees (its alpha axis
+/// [rad] spans no more than radian_axis_span_deg degrees while CL changes by more than
+/// max_lift_slope_per_deg per degree of it at some Mach number); then the reason, ending in
+/// "radians?".
+inline std::string radians_for_degrees(const std::vector<double>& alpha,
+                                       const std::vector<double>& mach,
+                                       const std::vector<double>& cl) {
+  using azimuth::detail::fmt;
+  const std::size_t na = alpha.size();
+  if (na < 2 || cl.size() != na * mach.size()) return {};
+  const double span_deg = rad_to_deg(alpha.back() - alpha.front());
+  if (!(span_deg <= radian_axis_span_deg * (1 + 1e-9))) return {};
+  for (std::size_t j = 0; j < mach.size(); ++j) {
+    const auto b = cl.begin() + static_cast<std::ptrdiff_t>(j * na);
+    const auto [lo, hi] = std::minmax_element(b, b + static_cast<std::ptrdiff_t>(na));
+    const double change = *hi - *lo;
+    if (change > max_lift_slope_per_deg * span_deg)
+      return "the angles span only " + fmt(rad_to_deg(alpha.front())) + " .. " +
+             fmt(rad_to_deg(alpha.back())) + " deg while CL changes by " + fmt(change) +
+             " at Mach " + fmt(mach[j]) + " (a lift slope of " + fmt(change / span_deg) +
+             " per degree, more than the plausible " + fmt(max_lift_slope_per_deg) +
+             "): are the angles in radians? They must be in degrees";
+  }
+  return {};
+}
+
+}  // namespace detail
+
 /// The immutable content of an airfoil table: a name and one grid per coefficient (the grids may
 /// differ, as C81 allows).
 struct table_data {
@@ -83,11 +146,31 @@ struct table_data {
   coefficient_grid cd;  ///< drag coefficient
   coefficient_grid cm;  ///< quarter-chord pitching-moment coefficient, nose up positive
 
-  /// Throws parameter_error naming the first malformed grid member ("table_data.cl.alpha"...).
+  /// Throws parameter_error naming the first malformed grid member ("table_data.cl.alpha"...):
+  /// a malformed grid (coefficient_grid::validate), a value beyond the plausible bounds
+  /// (max_abs_cl, max_cd, max_abs_cm; CD >= 0), or a CL grid whose angles look like radians
+  /// converted again (detail::radians_for_degrees).
   void validate() const {
     cl.validate("table_data.cl");
     cd.validate("table_data.cd");
     cm.validate("table_data.cm");
+    struct named {
+      const coefficient_grid* g;
+      char which;
+      const char* member;
+    };
+    for (const auto& [g, which, member] : {named{&cl, 'L', "table_data.cl.values"},
+                                           named{&cd, 'D', "table_data.cd.values"},
+                                           named{&cm, 'M', "table_data.cm.values"}})
+      for (std::size_t j = 0; j < g->n_mach(); ++j)
+        for (std::size_t i = 0; i < g->n_alpha(); ++i)
+          if (const auto why = detail::implausible_coefficient(which, (*g)(i, j)); !why.empty())
+            throw parameter_error(member, why + " at alpha " +
+                                              azimuth::detail::fmt(rad_to_deg(g->alpha[i])) +
+                                              " deg, Mach " + azimuth::detail::fmt(g->mach[j]) +
+                                              " of airfoil '" + name + "'");
+    if (const auto why = detail::radians_for_degrees(cl.alpha, cl.mach, cl.values); !why.empty())
+      throw parameter_error("table_data.cl.alpha", why + " (airfoil '" + name + "')");
   }
 };
 
@@ -285,6 +368,21 @@ class table {
   [[nodiscard]] const coefficient_grid& cl_grid() const noexcept { return store_->cl.g; }
   [[nodiscard]] const coefficient_grid& cd_grid() const noexcept { return store_->cd.g; }
   [[nodiscard]] const coefficient_grid& cm_grid() const noexcept { return store_->cm.g; }
+  /// The Mach numbers every coefficient is tabulated for: the intersection of the ranges of the
+  /// grids with more than one Mach number (a grid with one Mach number is Mach-independent and
+  /// does not limit it; [0, inf) when no grid has two). Beyond it the table clamps. Empty
+  /// (min > max) when the grids' ranges do not overlap.
+  [[nodiscard]] mach_interval mach_range() const noexcept {
+    mach_interval r{0.0, std::numeric_limits<double>::infinity()};
+    bool any = false;
+    for (const detail::prepared_grid* g : {&store_->cl, &store_->cd, &store_->cm}) {
+      if (g->g.mach.size() < 2) continue;
+      r.min = any ? std::max(r.min, g->g.mach.front()) : g->g.mach.front();
+      r.max = any ? std::min(r.max, g->g.mach.back()) : g->g.mach.back();
+      any = true;
+    }
+    return r;
+  }
   /// A copy of the data (unscaled CL).
   [[nodiscard]] table_data data() const {
     return {store_->name, store_->cl.g, store_->cd.g, store_->cm.g};
@@ -361,7 +459,7 @@ class table {
   }
 };
 
-static_assert(airfoil_model<table>);
+static_assert(airfoil_model<table> && mach_ranged_airfoil<table>);
 
 namespace detail {
 

@@ -162,6 +162,10 @@ struct thin_airfoil {
     return *this;
   }
 
+  /// The Mach range of thin-airfoil theory: [0, 1] (subsonic flow; with `prandtl_glauert` the
+  /// factor saturates at pg_mach_limit, but the theory holds up to Mach 1 at most).
+  [[nodiscard]] static constexpr mach_interval mach_range() noexcept { return {0.0, 1.0}; }
+
   /// 1 / beta, the Prandtl-Glauert factor at Mach `mach` (1 when compressibility is off).
   [[nodiscard]] double compressibility_factor(double mach) const noexcept {
     if (!prandtl_glauert) return 1.0;
@@ -219,6 +223,6 @@ struct thin_airfoil {
   }
 };
 
-static_assert(airfoil_model<thin_airfoil>);
+static_assert(airfoil_model<thin_airfoil> && mach_ranged_airfoil<thin_airfoil>);
 
 }  // namespace azimuth::airfoil
