@@ -53,6 +53,10 @@ TEST_CASE("C: rotating cantilever frequencies, flap 1-3 and lag 1-2, lambda 0 to
       REQUIRE(std::abs(m.damping_ratio) < 1e-8);  // conservative: no damping, no instability
       all.push_back(m.frequency);
       const kind kd = classify(m);
+      REQUIRE(m.kind == mode_kind::elastic);
+      // the energy-share label agrees with the displacement directions (flap z = axis 3)
+      if (kd == kind::flap) REQUIRE(m.dominant == mode_direction::flap);
+      if (kd == kind::lag) REQUIRE(m.dominant == mode_direction::lag);
       if (kd == kind::flap) flap.push_back(m.frequency);
       if (kd == kind::lag) lag.push_back(m.frequency);
     }
@@ -141,10 +145,13 @@ TEST_CASE("Modal: dense and Arnoldi eigensolvers agree", "[beam]") {
   io::write_beam_csv(c, beam, r, path);
   const auto t = io::read_csv(path);
   std::remove(path.c_str());
-  REQUIRE(t.header ==
-          std::vector<std::string>{"mode", "omega_rad_s", "frequency_hz", "damping_ratio"});
+  REQUIRE(t.header == std::vector<std::string>{"mode", "omega_rad_s", "frequency_hz",
+                                                "damping_ratio", "kind", "dominant"});
   REQUIRE(t.rows.size() == 5);
   for (std::size_t k = 0; k < 5; ++k) {
+    REQUIRE(t.text(k, "kind") == "elastic");
+    if (classify(a[k]) == kind::flap) REQUIRE(t.text(k, "dominant") == "flap");
+    if (classify(a[k]) == kind::lag) REQUIRE(t.text(k, "dominant") == "lag");
     REQUIRE(t.number(k, "omega_rad_s") == Approx(a[k].frequency).epsilon(1e-7));
     REQUIRE(t.number(k, "frequency_hz") == Approx(a[k].frequency / (2 * pi)).epsilon(1e-7));
     if (k > 0) REQUIRE(t.number(k, "omega_rad_s") >= t.number(k - 1, "omega_rad_s"));

@@ -1,6 +1,8 @@
 // Beam case files (TOML): reader, runner and CSV writer of the `beam` driver (docs/beam_cases.md).
 #pragma once
 
+#include <cstdio>
+#include <functional>
 #include <map>
 #include <string>
 #include <string_view>
@@ -43,10 +45,13 @@ struct beam_case {
       k = k.substr(0, dot);
     }
   }
-  /// Rethrows a parameter_error of the model as a file_error at the parameter's line.
+  /// Rethrows a parameter_error of the model as a file_error at the parameter's line (the
+  /// analyses' own parameters, e.g. "dt", at their key's: "transient.dt").
   [[noreturn]] void rethrow(const parameter_error& e) const {
     std::string p = e.parameter();
     if (const auto comma = p.find(','); comma != std::string::npos) p = p.substr(0, comma);
+    if (p == "dt" || p == "rho_inf") p = "transient." + p;
+    if (p == "load_factor") p = "static.load_factors";
     if (p.rfind("section[", 0) == 0) {  // the model numbers sections; the file names them
       const auto close = p.find(']');
       const std::size_t k = std::stoul(p.substr(8, close - 8));
@@ -85,14 +90,78 @@ struct beam_case_result {
   int newton_iterations = 0;                      ///< total, all solves and steps
 };
 
+/// Where a transient run is, for progress reports: after `step` of `steps` steps, at time
+/// `time` [s], `elapsed` [s] of wall-clock time since the first step began.
+struct beam_progress {
+  long step = 0, steps = 0;
+  double time = 0;
+  double elapsed = 0;
+};
+/// Called after every transient step (cheap: the printer decides how often to print).
+using beam_progress_fn = std::function<void(const beam_progress&)>;
+
+/// "step 1200 / 100000 (1.2 %), t = 0.012 s, 0.13 ms per step, ETA 12.9 s" for a progress line.
+inline std::string format_progress(const beam_progress& p) {
+  const auto seconds = [](double s) {
+    char b[32];
+    if (s < 120)
+      std::snprintf(b, sizeof b, "%.3g s", s);
+    else if (s < 7200)
+      std::snprintf(b, sizeof b, "%.1f min", s / 60);
+    else
+      std::snprintf(b, sizeof b, "%.1f h", s / 3600);
+    return std::string(b);
+  };
+  const double per_step = p.step > 0 ? p.elapsed / static_cast<double>(p.step) : 0.0;
+  char b[160];
+  std::snprintf(b, sizeof b, "step %ld / %ld (%.1f %%), t = %.6g s, %.3g ms per step, ETA ",
+                p.step, p.steps,
+                p.steps > 0 ? 100.0 * static_cast<double>(p.step) / static_cast<double>(p.steps)
+                            : 100.0,
+                p.time, 1e3 * per_step);
+  return b + seconds(per_step * static_cast<double>(p.steps - p.step));
+}
+
+/// Prints progress lines (format_progress, prefixed "beam: ") to `out`: every `interval` seconds
+/// of wall-clock time once the run has lasted `first_after` seconds, and at the last step if it
+/// printed any. The driver's default (10 s, 10 s) keeps short runs silent and shows long ones;
+/// `--progress` is (1 s, 0 s).
+class beam_progress_printer {
+ public:
+  explicit beam_progress_printer(double interval = 10, double first_after = 10,
+                                 std::FILE* out = stderr)
+      : interval_(interval), next_(first_after), out_(out) {}
+  void operator()(const beam_progress& p) {
+    const bool last = p.step == p.steps && printed_;
+    if (p.elapsed < next_ && !last) return;
+    std::fprintf(out_, "beam: %s\n", format_progress(p).c_str());
+    std::fflush(out_);
+    printed_ = true;
+    next_ = p.elapsed + interval_;
+  }
+
+ private:
+  double interval_, next_;
+  std::FILE* out_;
+  bool printed_ = false;
+};
+
 /// Runs a case as the driver does: static at each load factor; modal about the steady state
 /// under the loads; transient from rest (loads on at t = 0) or released (from the loaded steady
-/// state, loads off at t = 0).
+/// state, loads off at t = 0), calling `progress` (if set) after every step. A model error is a
+/// file_error at the key's line; a solve that fails is a divergence_error naming the case, the
+/// load factor or the step, and what to try.
 AZIMUTH_BEAM_DECL beam_case_result run_beam_case(const beam_case& c,
-                                                 const blade::hodges_beam& beam);
+                                                 const blade::hodges_beam& beam,
+                                                 const beam_progress_fn& progress);
+/// run_beam_case without progress reports.
+inline beam_case_result run_beam_case(const beam_case& c, const blade::hodges_beam& beam) {
+  return run_beam_case(c, beam, beam_progress_fn{});
+}
 
 /// Writes the CSV of a case run (columns in docs/beam_cases.md): static one row per node per
-/// load factor, modal one row per mode, transient one row per step (the tip).
+/// load factor, modal one row per mode (rigid ones first, with kind and dominant motion),
+/// transient one row per step (the tip).
 AZIMUTH_BEAM_DECL void write_beam_csv(const beam_case& c, const blade::hodges_beam& beam,
                                       const beam_case_result& r, const std::string& path);
 

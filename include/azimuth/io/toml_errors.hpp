@@ -136,12 +136,17 @@ class toml_document {
   /// Parses `path`. Throws file_error(path, 0) when it cannot be read and file_error(path, line)
   /// with toml++'s description on a syntax error.
   static toml_document parse_file(const std::string& path) {
-    toml_document d;
-    d.path_ = path;
     std::ifstream in(path, std::ios::binary);
     if (!in) throw file_error(path, 0, "cannot read the file");
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (in.bad()) throw file_error(path, 0, "cannot read the file");
+    return parse(text, path);
+  }
+
+  /// Parses TOML `text`; `path` names it in messages (file_error(path, line) on a syntax error).
+  static toml_document parse(std::string_view text, const std::string& path) {
+    toml_document d;
+    d.path_ = path;
     if (const auto line = detail::bad_table_header_line(text))
       throw file_error(path, line,
                        "TOML syntax error: a table header must start with a key (letters, "
@@ -379,6 +384,51 @@ class toml_table_reader {
       if (c == v) return v;
     fail(key, "unknown value '" + v + "', expected one of: " + join(choices));
   }
+
+  /// A required string that must be one of `choices`.
+  std::string choice(std::string_view key, const std::vector<std::string>& choices) {
+    const std::string v = string(key);
+    for (const auto& c : choices)
+      if (c == v) return v;
+    fail(key, "unknown value '" + v + "', expected one of: " + join(choices));
+  }
+
+  /// An array of finite numbers from a node, of exactly `size` elements unless `size` is 0; an
+  /// element's error names "what[i]" at the element's line.
+  std::vector<double> numbers_of(const toml::node& n, const std::string& what,
+                                 std::size_t size = 0) const {
+    const toml::array* a = n.as_array();
+    if (!a) fail_at(n, what, "expected an array of numbers, found " + std::string(toml_type_name(n)));
+    if (size && a->size() != size)
+      fail_at(n, what,
+              "expected " + std::to_string(size) + " numbers, found " + std::to_string(a->size()));
+    std::vector<double> out;
+    out.reserve(a->size());
+    for (std::size_t i = 0; i < a->size(); ++i)
+      out.push_back(number_of((*a)[i], what + "[" + std::to_string(i) + "]"));
+    return out;
+  }
+  std::vector<double> numbers(std::string_view key, std::size_t size = 0) {
+    return numbers_of(require(key), std::string(key), size);
+  }
+
+  /// The tables of an array of tables `[[key]]` (empty when absent); another type is an error.
+  std::vector<const toml::table*> tables(std::string_view key) {
+    std::vector<const toml::table*> out;
+    const toml::node* n = get(key);
+    if (!n) return out;
+    const toml::array* a = n->as_array();
+    if (!a || !a->is_array_of_tables())
+      fail(key, "expected [[" + key_path(key) + "]] tables, found " +
+                    std::string(toml_type_name(*n)));
+    for (const auto& e : *a) out.push_back(e.as_table());
+    return out;
+  }
+
+  /// The document this table belongs to.
+  const toml_document& document() const noexcept { return *doc_; }
+  /// The table (null when absent).
+  const toml::table* node() const noexcept { return t_; }
 
   bool boolean_or(std::string_view key, bool fallback) {
     const toml::node* n = get(key);

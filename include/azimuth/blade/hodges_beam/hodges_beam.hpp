@@ -4,6 +4,7 @@
 #include "azimuth/detail/intrinsics.hpp"  // before Eigen: GCC 12's AVX-512 warnings off
 
 #include <Eigen/SparseLU>
+#include <array>
 #include <complex>
 #include <concepts>
 #include <memory>
@@ -93,6 +94,10 @@ static_assert(!beam_drive_source<detail_beam_probe::not_loads>);
 /// Newton iteration settings.
 struct newton_settings {
   double tolerance = 1e-9;  ///< on the largest scaled increment (unknown / its reference scale)
+  /// On the largest scaled residual (row / its reference scale: force, moment, length, velocity
+  /// of the model) at the iterate after the last increment: a solve has converged when both the
+  /// increment and the residual are below their tolerances.
+  double residual_tolerance = 1e-6;
   int max_iterations = 50;
   double max_rotation_step = 1.0;  ///< largest rotation-parameter change of a node per iterate
   int max_bisections = 12;         ///< static: halvings of a failing load increment
@@ -111,11 +116,42 @@ struct transient_settings {
   newton_settings newton{.tolerance = 1e-9, .max_iterations = 25};
 };
 
+/// Whether a mode deforms the beam: a rigid-body mode is a zero eigenvalue (a free rigid
+/// motion, e.g. the lag of a blade hinged at the rotation axis), frequency exactly 0.
+enum class mode_kind { rigid, elastic };
+
+/// The motion that dominates a mode: its share of the mode's kinetic energy (docs/beam_cases.md).
+/// flap = displacement along section axis 3 and rotation about axis 2 (bending about axis 2),
+/// lag = along axis 2 and about axis 3, torsion = rotation about axis 1, axial = along axis 1.
+enum class mode_direction { flap, lag, torsion, axial };
+
+/// "rigid" | "elastic"; "flap" | "lag" | "torsion" | "axial" (the CSV's words).
+inline const char* to_string(mode_kind k) noexcept {
+  return k == mode_kind::rigid ? "rigid" : "elastic";
+}
+inline const char* to_string(mode_direction d) noexcept {
+  switch (d) {
+    case mode_direction::flap:
+      return "flap";
+    case mode_direction::lag:
+      return "lag";
+    case mode_direction::torsion:
+      return "torsion";
+    case mode_direction::axial:
+      return "axial";
+  }
+  return "?";
+}
+
 /// One mode of the linearized motion about a steady state.
 struct beam_mode {
-  std::complex<double> eigenvalue;             ///< lambda [1/s]; motion ~ exp(lambda t)
-  double frequency = 0;                        ///< damped frequency |Im lambda| [rad/s]
-  double damping_ratio = 0;                    ///< -Re lambda / |lambda|
+  std::complex<double> eigenvalue;  ///< lambda [1/s]; motion ~ exp(lambda t); 0 for a rigid mode
+  double frequency = 0;             ///< damped frequency |Im lambda| [rad/s]
+  double damping_ratio = 0;         ///< -Re lambda / |lambda| (0 for a rigid mode)
+  mode_kind kind = mode_kind::elastic;
+  mode_direction dominant = mode_direction::flap;  ///< largest share of the kinetic energy
+  /// Kinetic-energy shares of flap, lag, torsion and axial motion (sum 1; mode_direction order).
+  std::array<double, 4> energy_share{};
   std::vector<Eigen::Vector3cd> displacement;  ///< per node, normalized (largest component 1)
   std::vector<Eigen::Vector3cd> rotation;      ///< per node, rotation parameters, same scale
 };
@@ -228,6 +264,19 @@ class hodges_beam {
   requires beam_station_loads<std::remove_reference_t<Loads>> && beam_drive_source<Drive>
   void step(state& s, workspace& ws, double dt, const Drive& drive, Loads&& loads = Loads{},
             const transient_settings& settings = {}) const;
+
+  /// The beam's time scale [s]: 1 / omega_ref, omega_ref = max(sqrt(EI / (m L^4)), |omega|)
+  /// with the largest bending stiffness EI, mass per length m and length L (1 / |omega| for a
+  /// massless beam, 1 s if it neither rotates nor has mass).
+  double time_scale() const noexcept { return sys_.length_ref / sys_.velocity_ref; }
+
+  /// The largest time step, in time scales, a transient accepts: beyond, the inertia terms of the
+  /// step's equations drop below round-off next to the stiffness.
+  static constexpr double max_step_in_time_scales = 1e6;
+
+  /// Throws parameter_error("dt") unless dt [s] is a usable time step from time t [s]: finite,
+  /// > 0, at most max_step_in_time_scales time scales, and large enough to advance t.
+  void validate_time_step(double dt, double t = 0) const;
 
   /// Kinetic energy (inertial velocities) [J] and strain energy [J] of a state.
   double kinetic_energy(const state& s) const;

@@ -25,10 +25,14 @@ namespace azimuth::blade {
 /// (K + lambda M) x = 0, M singular (the internal forces and reactions have no rates), is solved
 /// by shift-invert: the eigenvalues mu of (K + sigma M)^-1 M, lambda = sigma - 1/mu. Small
 /// systems use Eigen's dense EigenSolver on the differential unknowns (a few hundred: well
-/// within its reach), larger ones Arnoldi with the sparse LU. Modes with a real eigenvalue
-/// (overdamped, or a divergence) are reported with frequency 0; zero eigenvalues (free rigid
-/// motions) are dropped. Mode shapes are normalized to a largest displacement component of 1
-/// (rotation parameters when the mode has no displacement).
+/// within its reach), larger ones Arnoldi with the sparse LU. A zero eigenvalue (a free rigid
+/// motion, e.g. the lag of a blade hinged at the rotation axis; K is then singular and a real
+/// shift is used) is reported first as a mode of kind rigid with frequency exactly 0, once per
+/// rigid motion; then the `count` lowest elastic modes. Modes with a real eigenvalue
+/// (overdamped, or a divergence) are elastic with frequency 0. Each mode says which motion
+/// dominates it (beam_mode::dominant, by its kinetic-energy share). Mode shapes are normalized
+/// to a largest displacement component of 1 (rotation parameters when the mode has no
+/// displacement). Throws divergence_error when the linearized system or the eigensolver fails.
 AZIMUTH_BEAM_DECL std::vector<beam_mode> beam_modes(const hodges_beam& beam,
                                                     const hodges_beam::state& s,
                                                     hodges_beam::workspace& ws, int count,

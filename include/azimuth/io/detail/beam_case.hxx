@@ -3,11 +3,9 @@
 // blade/hodges_beam/detail/config.hpp).
 #pragma once
 
-#include <toml++/toml.h>
-
+#include <chrono>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,141 +18,76 @@ namespace azimuth::io {
 
 namespace detail_beam_case {
 
-/// Reads typed values from a TOML tree, naming file, key and line in every error.
-class reader {
- public:
-  reader(std::string path, beam_case& c) : path_(std::move(path)), case_(c) {}
+using table_reader = toml_table_reader;
 
-  [[noreturn]] void fail(std::size_t line, const std::string& key, const std::string& what) const {
-    throw file_error(path_, line, "key '" + key + "': " + what);
-  }
-  static std::size_t line(const toml::node& n) { return n.source().begin.line; }
-
-  static std::string type_name(const toml::node& n) { return std::string(toml_type_name(n)); }
-
-  /// Throws on any key of `t` not in `allowed`; records the lines of the keys.
-  void keys(const toml::table& t, const std::string& prefix,
-            std::initializer_list<std::string_view> allowed) {
-    for (auto&& [k, v] : t) {
-      const std::string name =
-          prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
-      bool ok = false;
-      for (auto a : allowed) ok = ok || a == k.str();
-      if (!ok) {
-        std::string list;
-        for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        fail(k.source().begin.line ? k.source().begin.line : line(v), name,
-             "unknown key (allowed here: " + list + ")");
+/// Records the 1-based line of every key and table of the document ("section.EA",
+/// "segment[1].end", "segment[1]"), where a model error (parameter_error) is reported.
+inline void record_lines(beam_case& c, const toml::table& t, const std::string& prefix) {
+  for (auto&& [k, v] : t) {
+    const std::string name =
+        prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    const auto line = k.source().begin ? k.source().begin.line : v.source().begin.line;
+    c.lines[name] = static_cast<std::size_t>(line);
+    if (const auto* sub = v.as_table()) {
+      record_lines(c, *sub, name);
+    } else if (const auto* a = v.as_array(); a && a->is_array_of_tables()) {
+      for (std::size_t i = 0; i < a->size(); ++i) {
+        const std::string el = name + "[" + std::to_string(i) + "]";
+        c.lines[el] = static_cast<std::size_t>((*a)[i].source().begin.line);
+        record_lines(c, *(*a)[i].as_table(), el);
       }
-      case_.lines[name] = k.source().begin.line ? k.source().begin.line : line(v);
     }
   }
+}
 
-  double number(const toml::node& n, const std::string& key) const {
-    if (!n.is_number()) fail(line(n), key, "expected a number, found " + type_name(n));
-    const double v = n.is_integer() ? static_cast<double>(*n.value<int64_t>()) : *n.value<double>();
-    if (!std::isfinite(v)) fail(line(n), key, "must be finite");
-    return v;
-  }
-  long long integer(const toml::node& n, const std::string& key) const {
-    if (!n.is_integer()) fail(line(n), key, "expected an integer, found " + type_name(n));
-    return *n.value<int64_t>();
-  }
-  bool boolean(const toml::node& n, const std::string& key) const {
-    if (!n.is_boolean()) fail(line(n), key, "expected true or false, found " + type_name(n));
-    return *n.value<bool>();
-  }
-  std::string string(const toml::node& n, const std::string& key) const {
-    if (!n.is_string()) fail(line(n), key, "expected a string, found " + type_name(n));
-    return *n.value<std::string>();
-  }
-  std::string choice(const toml::node& n, const std::string& key,
-                     std::initializer_list<std::string_view> options) const {
-    const std::string s = string(n, key);
-    std::string list;
-    for (auto o : options) {
-      if (o == s) return s;
-      list += (list.empty() ? "" : " | ") + std::string(o);
-    }
-    fail(line(n), key, "'" + s + "' is not one of " + list);
-  }
-  std::vector<double> numbers(const toml::node& n, const std::string& key,
-                              std::size_t size = 0) const {
-    const auto* a = n.as_array();
-    if (!a) fail(line(n), key, "expected an array of numbers, found " + type_name(n));
-    if (size && a->size() != size)
-      fail(line(n), key,
-           "expected " + std::to_string(size) + " numbers, found " + std::to_string(a->size()));
-    std::vector<double> out;
-    for (std::size_t i = 0; i < a->size(); ++i)
-      out.push_back(number((*a)[i], key + "[" + std::to_string(i) + "]"));
-    return out;
-  }
-  vec3 vector3(const toml::node& n, const std::string& key) const {
-    const auto v = numbers(n, key, 3);
-    return {v[0], v[1], v[2]};
-  }
-  blade::mat6 matrix6(const toml::node& n, const std::string& key) const {
-    const auto* a = n.as_array();
-    if (!a || a->size() != 6) fail(line(n), key, "expected 6 rows of 6 numbers");
-    blade::mat6 m;
-    for (int i = 0; i < 6; ++i) {
-      const auto r = numbers((*a)[i], key + "[" + std::to_string(i) + "]", 6);
-      for (int j = 0; j < 6; ++j) m(i, j) = r[j];
-    }
-    return m;
-  }
-  const toml::table& table(const toml::node& n, const std::string& key) const {
-    const auto* t = n.as_table();
-    if (!t) fail(line(n), key, "expected a table, found " + type_name(n));
-    return *t;
-  }
-  double positive(const toml::node& n, const std::string& key) const {
-    const double v = number(n, key);
-    if (!(v > 0)) fail(line(n), key, "must be > 0, got " + azimuth::detail::fmt(v));
-    return v;
-  }
+inline vec3 vector3(table_reader& t, std::string_view key) {
+  const auto v = t.numbers(key, 3);
+  return {v[0], v[1], v[2]};
+}
 
-  const std::string& path() const { return path_; }
+inline blade::mat6 matrix6(table_reader& t, std::string_view key) {
+  const toml::node& n = t.require(key);
+  const auto* a = n.as_array();
+  if (!a || a->size() != 6) t.fail_at(n, std::string(key), "expected 6 rows of 6 numbers");
+  blade::mat6 m;
+  for (int i = 0; i < 6; ++i) {
+    const auto r = t.numbers_of((*a)[i], std::string(key) + "[" + std::to_string(i) + "]", 6);
+    for (int j = 0; j < 6; ++j) m(i, j) = r[j];
+  }
+  return m;
+}
 
- private:
-  std::string path_;
-  beam_case& case_;
-};
+inline double positive(table_reader& t, std::string_view key) {
+  return t.checked(key, t.number(key), true);
+}
 
-inline blade::beam_section read_section(reader& rd, const toml::table& t, const std::string& key,
-                                        std::size_t tline) {
-  rd.keys(t, key,
-          {"EA", "GA2", "GA3", "GJ", "EI2", "EI3", "stiffness", "compliance", "mass_per_length",
-           "inertia", "center_of_mass", "mass"});
-  const char* diag[6] = {"EA", "GA2", "GA3", "GJ", "EI2", "EI3"};
+inline blade::beam_section read_section(table_reader& t) {
+  t.expect({"EA", "GA2", "GA3", "GJ", "EI2", "EI3", "stiffness", "compliance", "mass_per_length",
+            "inertia", "center_of_mass", "mass"});
+  static const char* diag[6] = {"EA", "GA2", "GA3", "GJ", "EI2", "EI3"};
   int nd = 0;
-  for (auto d : diag) nd += t.contains(d);
-  const int forms = (nd > 0) + t.contains("stiffness") + t.contains("compliance");
+  for (auto d : diag) nd += t.has(d);
+  const int forms = (nd > 0) + t.has("stiffness") + t.has("compliance");
   if (forms != 1)
-    rd.fail(tline, key,
-            forms == 0 ? "missing the stiffness: give EA, GA2, GA3, GJ, EI2, EI3, "
-                         "or stiffness = 6x6, or compliance = 6x6"
-                       : "give exactly one of: the six diagonal stiffnesses, "
-                         "stiffness = 6x6, compliance = 6x6");
+    t.document().fail(t.name(), t.line_of(""),
+                      forms == 0 ? "missing the stiffness: give EA, GA2, GA3, GJ, EI2, EI3, "
+                                   "or stiffness = 6x6, or compliance = 6x6"
+                                 : "give exactly one of: the six diagonal stiffnesses, "
+                                   "stiffness = 6x6, compliance = 6x6");
   blade::mat6 mass = blade::mat6::Zero();
-  if (t.contains("mass")) {
-    if (t.contains("mass_per_length") || t.contains("inertia") || t.contains("center_of_mass"))
-      rd.fail(tline, key, "give either mass = 6x6 or mass_per_length / inertia / center_of_mass");
-    mass = rd.matrix6(*t.get("mass"), key + ".mass");
+  if (t.has("mass")) {
+    for (const char* k : {"mass_per_length", "inertia", "center_of_mass"})
+      if (t.has(k)) t.fail(k, "give either mass = 6x6 or mass_per_length / inertia / center_of_mass");
+    mass = matrix6(t, "mass");
   } else {
-    double m = 0;
+    const double m = t.checked("mass_per_length", t.number_or("mass_per_length", 0.0), false);
     vec3 in = vec3::Zero(), cg = vec3::Zero();
-    if (auto* n = t.get("mass_per_length")) {
-      m = rd.number(*n, key + ".mass_per_length");
-      if (m < 0) rd.fail(reader::line(*n), key + ".mass_per_length", "must be >= 0");
+    if (t.has("inertia")) {
+      in = vector3(t, "inertia");
+      if (in.minCoeff() < 0) t.fail("inertia", "must be >= 0");
     }
-    if (auto* n = t.get("inertia")) {
-      in = rd.vector3(*n, key + ".inertia");
-      if (in.minCoeff() < 0) rd.fail(reader::line(*n), key + ".inertia", "must be >= 0");
-    }
-    if (auto* n = t.get("center_of_mass")) {
-      const auto v = rd.numbers(*n, key + ".center_of_mass", 2);
+    if (t.has("center_of_mass")) {
+      const auto v = t.numbers("center_of_mass", 2);
       cg = vec3(0, v[0], v[1]);
     }
     mass = blade::beam_section::mass_matrix(m, cg, in.asDiagonal());
@@ -162,294 +95,250 @@ inline blade::beam_section read_section(reader& rd, const toml::table& t, const 
   if (nd > 0) {
     double v[6];
     for (int k = 0; k < 6; ++k) {
-      const auto* n = t.get(diag[k]);
-      if (!n)
-        rd.fail(tline, key + "." + diag[k],
-                "missing (the diagonal form needs all of EA, GA2, GA3, GJ, EI2, EI3)");
-      v[k] = rd.number(*n, key + "." + diag[k]);
+      if (!t.has(diag[k]))
+        t.fail(diag[k], "missing (the diagonal form needs all of EA, GA2, GA3, GJ, EI2, EI3)");
+      v[k] = t.number(diag[k]);
       if (!(v[k] > 0))
-        rd.fail(reader::line(*n), key + "." + diag[k],
-                "must be > 0, got " + azimuth::detail::fmt(v[k]) + " (a singular stiffness)");
+        t.fail(diag[k], "must be > 0, got " + azimuth::detail::fmt(v[k]) + " (a singular stiffness)");
     }
     blade::beam_section s =
         blade::beam_section::diagonal(v[0], v[1], v[2], v[3], v[4], v[5], 0, vec3::Zero());
     s.mass = mass;
     return s;
   }
-  if (auto* n = t.get("stiffness")) {
+  if (t.has("stiffness")) {
+    const blade::mat6 k = matrix6(t, "stiffness");
     try {
-      return blade::beam_section::from_stiffness(rd.matrix6(*n, key + ".stiffness"), mass,
-                                                 key + ".stiffness");
+      return blade::beam_section::from_stiffness(k, mass, t.key_path("stiffness"));
     } catch (const parameter_error& e) {
-      rd.fail(reader::line(*n), key + ".stiffness", e.what());
+      t.fail("stiffness", e.what());
     }
   }
   blade::beam_section s;
-  s.compliance = rd.matrix6(*t.get("compliance"), key + ".compliance");
+  s.compliance = matrix6(t, "compliance");
   s.mass = mass;
   return s;
 }
 
-inline blade::end_condition read_end(reader& rd, const toml::table& root, const char* name,
+inline blade::end_condition read_end(table_reader& root, const char* name,
                                      blade::end_condition deflt) {
-  const auto* n = root.get(name);
-  if (!n) return deflt;
-  const auto& t = rd.table(*n, name);
-  rd.keys(t, name, {"condition", "hinge_axes"});
-  const auto* c = t.get("condition");
-  if (!c) rd.fail(reader::line(*n), std::string(name) + ".condition", "missing");
-  const std::string kind =
-      rd.choice(*c, std::string(name) + ".condition", {"clamped", "free", "pinned", "hinged"});
-  const auto* ax = t.get("hinge_axes");
+  if (!root.has(name)) return deflt;
+  table_reader t(root.document(), root.table(name, false), name);
+  t.expect({"condition", "hinge_axes"});
+  const std::string kind = t.choice("condition", {"clamped", "free", "pinned", "hinged"});
   if (kind != "hinged") {
-    if (ax)
-      rd.fail(reader::line(*ax), std::string(name) + ".hinge_axes",
-              "only for condition = \"hinged\"");
+    if (t.has("hinge_axes")) t.fail("hinge_axes", "only for condition = \"hinged\"");
     if (kind == "clamped") return blade::end_condition::clamped();
     if (kind == "free") return blade::end_condition::free();
     return blade::end_condition::pinned();
   }
-  const std::string key = std::string(name) + ".hinge_axes";
-  if (!ax) rd.fail(reader::line(*c), key, "missing (hinged needs one or two axes)");
-  const auto* arr = ax->as_array();
+  if (!t.has("hinge_axes"))
+    t.fail_at(*t.get("condition"), "hinge_axes", "missing (hinged needs one or two axes)");
+  const toml::node& ax = *t.get("hinge_axes");
+  const auto* arr = ax.as_array();
   if (!arr || arr->empty() || arr->size() > 2)
-    rd.fail(reader::line(*ax), key, "expected one or two axes, e.g. [[0.0, 1.0, 0.0]]");
+    t.fail("hinge_axes", "expected one or two axes, e.g. [[0.0, 1.0, 0.0]]");
   std::vector<vec3> axes;
-  for (std::size_t i = 0; i < arr->size(); ++i)
-    axes.push_back(rd.vector3((*arr)[i], key + "[" + std::to_string(i) + "]"));
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const auto v = t.numbers_of((*arr)[i], "hinge_axes[" + std::to_string(i) + "]", 3);
+    axes.emplace_back(v[0], v[1], v[2]);
+  }
   try {
     return blade::end_condition::hinged(axes);
   } catch (const parameter_error& e) {
-    rd.fail(reader::line(*ax), key, e.what());
+    t.fail("hinge_axes", e.what());
   }
 }
 
-inline void parse(beam_case& c, const toml::table& root, const std::string& path) {
-  reader rd(path, c);
-  rd.keys(root, "",
-          {"title", "analysis", "segment", "section", "root", "tip", "load", "distributed_load",
-           "rotation", "gravity", "static", "modal", "transient", "solver"});
-  if (auto* n = root.get("title")) c.title = rd.string(*n, "title");
-  const auto* an = root.get("analysis");
-  if (!an) rd.fail(1, "analysis", "missing (static | modal | transient)");
-  const std::string kind = rd.choice(*an, "analysis", {"static", "modal", "transient"});
+/// The largest number of transient steps a case may ask for (an int counts them).
+inline constexpr long max_transient_steps = 100000000;
+
+inline void parse(beam_case& c, const toml_document& doc) {
+  record_lines(c, doc.root(), "");
+  table_reader root(doc, &doc.root(), "");
+  root.expect({"title", "analysis", "segment", "section", "root", "tip", "load",
+               "distributed_load", "rotation", "gravity", "static", "modal", "transient",
+               "solver"});
+  c.title = root.string_or("title", "");
+  if (!root.has("analysis")) doc.fail("analysis", 1, "missing (static | modal | transient)");
+  const std::string kind = root.choice("analysis", {"static", "modal", "transient"});
   c.analysis = kind == "static"  ? beam_case::analysis_kind::static_analysis
                : kind == "modal" ? beam_case::analysis_kind::modal
                                  : beam_case::analysis_kind::transient;
   auto& p = c.params;
-  // Sections: [section] is section 0; a segment's own [segment.section] is appended.
-  bool has_global = false;
-  if (auto* n = root.get("section")) {
-    const auto& t = rd.table(*n, "section");
-    c.lines["section"] = reader::line(*n);
-    p.sections.push_back(read_section(rd, t, "section", reader::line(*n)));
+  const bool has_global = root.has("section");
+  if (has_global) {
+    table_reader st(doc, root.table("section", true), "section");
+    p.sections.push_back(read_section(st));
     c.section_keys.push_back("section");
-    has_global = true;
   }
-  const auto* segs = root.get("segment");
-  if (!segs) rd.fail(1, "segment", "missing: give the reference line as [[segment]] tables");
-  const auto* sa = segs->as_array();
-  if (!sa || sa->empty() || !sa->is_array_of_tables())
-    rd.fail(reader::line(*segs), "segment", "expected one or more [[segment]] tables");
+  if (!root.has("segment")) doc.fail("segment", 1, "missing: give one or more [[segment]] tables");
+  const auto segs = root.tables("segment");
+  if (segs.empty()) root.fail("segment", "expected one or more [[segment]] tables");
   int total_elements = 0;
-  for (std::size_t k = 0; k < sa->size(); ++k) {
+  for (std::size_t k = 0; k < segs.size(); ++k) {
     const std::string key = "segment[" + std::to_string(k) + "]";
-    const auto& t = *(*sa)[k].as_table();
-    const std::size_t tl = reader::line((*sa)[k]);
-    c.lines[key] = tl;
-    rd.keys(t, key,
-            {"kind", "start", "end", "tangent", "center", "angle_deg", "elements", "twist_deg",
-             "up", "section"});
+    table_reader t(doc, segs[k], key);
+    t.expect({"kind", "start", "end", "tangent", "center", "angle_deg", "elements", "twist_deg",
+              "up", "section"});
     blade::beam_segment sg;
-    const auto* kn = t.get("kind");
-    if (!kn) rd.fail(tl, key + ".kind", "missing (line | arc)");
-    const bool arc = rd.choice(*kn, key + ".kind", {"line", "arc"}) == "arc";
+    if (!t.has("kind")) t.fail("kind", "missing (line | arc)");
+    const bool arc = t.choice("kind", {"line", "arc"}) == "arc";
+    const std::string form = std::string("kind = \"") + (arc ? "arc" : "line") + "\"";
     sg.kind = arc ? blade::beam_segment::shape::arc : blade::beam_segment::shape::line;
-    if (auto* n = t.get("start")) {
+    if (t.has("start")) {
       if (k > 0)
-        rd.fail(reader::line(*n), key + ".start",
-                "only the first segment has a start (each segment starts where the previous "
-                "ended)");
-      p.origin = rd.vector3(*n, key + ".start");
+        t.fail("start",
+               "only the first segment has a start (each segment starts where the previous "
+               "ended)");
+      p.origin = vector3(t, "start");
     }
-    auto need = [&](const char* name) -> const toml::node& {
-      const auto* n = t.get(name);
-      if (!n)
-        rd.fail(tl, key + "." + name,
-                std::string("missing (needed for kind = \"") + (arc ? "arc" : "line") + "\")");
-      return *n;
+    const auto need = [&](const char* name) {
+      if (!t.has(name)) t.fail(name, "missing (needed for " + form + ")");
     };
-    auto forbid = [&](const char* name) {
-      if (const auto* n = t.get(name))
-        rd.fail(reader::line(*n), key + "." + name,
-                std::string("not used by kind = \"") + (arc ? "arc" : "line") + "\"");
+    const auto forbid = [&](const char* name) {
+      if (t.has(name)) t.fail(name, "not used by " + form);
     };
     if (arc) {
       forbid("end");
-      sg.tangent = rd.vector3(need("tangent"), key + ".tangent");
-      sg.center = rd.vector3(need("center"), key + ".center");
-      sg.angle = deg_to_rad(rd.positive(need("angle_deg"), key + ".angle_deg"));
+      need("tangent");
+      need("center");
+      need("angle_deg");
+      sg.tangent = vector3(t, "tangent");
+      sg.center = vector3(t, "center");
+      sg.angle = deg_to_rad(positive(t, "angle_deg"));
     } else {
       forbid("tangent");
       forbid("center");
       forbid("angle_deg");
-      sg.end = rd.vector3(need("end"), key + ".end");
+      need("end");
+      sg.end = vector3(t, "end");
     }
-    const auto& en = need("elements");
-    const long long ne = rd.integer(en, key + ".elements");
-    if (ne < 1 || ne > 100000)
-      rd.fail(reader::line(en), key + ".elements",
-              "must be in 1..100000, got " + std::to_string(ne));
-    sg.elements = static_cast<int>(ne);
+    need("elements");
+    sg.elements = static_cast<int>(t.integer("elements", 1, 100000));
     total_elements += sg.elements;
-    if (auto* n = t.get("twist_deg")) {
-      const auto tw = rd.numbers(*n, key + ".twist_deg", 2);
+    if (t.has("twist_deg")) {
+      const auto tw = t.numbers("twist_deg", 2);
       sg.twist_start = deg_to_rad(tw[0]);
       sg.twist_end = deg_to_rad(tw[1]);
     }
-    if (auto* n = t.get("up")) sg.up = rd.vector3(*n, key + ".up");
-    if (auto* n = t.get("section")) {
-      p.sections.push_back(
-          read_section(rd, rd.table(*n, key + ".section"), key + ".section", reader::line(*n)));
+    if (t.has("up")) sg.up = vector3(t, "up");
+    if (t.has("section")) {
+      table_reader st(doc, t.table("section", true), key + ".section");
+      p.sections.push_back(read_section(st));
       c.section_keys.push_back(key + ".section");
-      c.lines[key + ".section"] = reader::line(*n);
       sg.section = static_cast<int>(p.sections.size()) - 1;
     } else if (!has_global) {
-      rd.fail(tl, "section", "missing: give a [section] table (or a section in every segment)");
+      doc.fail("section", t.line_of(""),
+               "missing: give a [section] table (or a section in every segment)");
     } else {
       sg.section = 0;
     }
     p.segments.push_back(sg);
   }
-  p.root = read_end(rd, root, "root", blade::end_condition::clamped());
-  p.tip = read_end(rd, root, "tip", blade::end_condition::free());
-  if (auto* n = root.get("load")) {
-    const auto* a = n->as_array();
-    if (!a || !a->is_array_of_tables())
-      rd.fail(reader::line(*n), "load", "expected [[load]] tables");
-    for (std::size_t k = 0; k < a->size(); ++k) {
-      const std::string key = "load[" + std::to_string(k) + "]";
-      const auto& t = *(*a)[k].as_table();
-      c.lines[key] = reader::line((*a)[k]);
-      rd.keys(t, key, {"at", "force", "moment", "follower"});
-      blade::point_load pl;
-      const auto* at = t.get("at");
-      if (!at) rd.fail(reader::line((*a)[k]), key + ".at", "missing (tip | root | node index)");
-      if (at->is_string()) {
-        pl.node = rd.choice(*at, key + ".at", {"tip", "root"}) == "tip" ? total_elements : 0;
-      } else {
-        const long long nd = rd.integer(*at, key + ".at");
-        if (nd < 0 || nd > total_elements)
-          rd.fail(reader::line(*at), key + ".at",
-                  "node " + std::to_string(nd) + " does not exist (nodes 0.." +
-                      std::to_string(total_elements) + ")");
-        pl.node = static_cast<int>(nd);
-      }
-      if (auto* f = t.get("force")) pl.force = rd.vector3(*f, key + ".force");
-      if (auto* f = t.get("moment")) pl.moment = rd.vector3(*f, key + ".moment");
-      if (auto* f = t.get("follower")) pl.follower = rd.boolean(*f, key + ".follower");
-      p.point_loads.push_back(pl);
+  p.root = read_end(root, "root", blade::end_condition::clamped());
+  p.tip = read_end(root, "tip", blade::end_condition::free());
+  const auto loads = root.tables("load");
+  for (std::size_t k = 0; k < loads.size(); ++k) {
+    table_reader t(doc, loads[k], "load[" + std::to_string(k) + "]");
+    t.expect({"at", "force", "moment", "follower"});
+    blade::point_load pl;
+    if (!t.has("at")) t.fail("at", "missing (tip | root | node index)");
+    if (t.get("at")->is_string()) {
+      pl.node = t.choice("at", {"tip", "root"}) == "tip" ? total_elements : 0;
+    } else {
+      const toml::node& at = *t.get("at");
+      if (!at.is_integer())
+        t.fail("at", "expected \"tip\", \"root\" or a node index, found " +
+                         std::string(toml_type_name(at)));
+      const auto nd = *at.value<std::int64_t>();
+      if (nd < 0 || nd > total_elements)
+        t.fail("at", "node " + std::to_string(nd) + " does not exist (nodes 0.." +
+                         std::to_string(total_elements) + ")");
+      pl.node = static_cast<int>(nd);
+    }
+    if (t.has("force")) pl.force = vector3(t, "force");
+    if (t.has("moment")) pl.moment = vector3(t, "moment");
+    pl.follower = t.boolean_or("follower", false);
+    p.point_loads.push_back(pl);
+  }
+  const auto dloads = root.tables("distributed_load");
+  for (std::size_t k = 0; k < dloads.size(); ++k) {
+    table_reader t(doc, dloads[k], "distributed_load[" + std::to_string(k) + "]");
+    t.expect({"from", "to", "force", "moment", "follower"});
+    blade::distributed_load dl;
+    dl.s_begin = t.number_or("from", dl.s_begin);
+    dl.s_end = t.number_or("to", dl.s_end);
+    if (t.has("force")) dl.force = vector3(t, "force");
+    if (t.has("moment")) dl.moment = vector3(t, "moment");
+    dl.follower = t.boolean_or("follower", false);
+    p.distributed_loads.push_back(dl);
+  }
+  if (root.has("rotation")) {
+    table_reader t(doc, root.table("rotation", false), "rotation");
+    t.expect({"omega"});
+    if (t.has("omega")) p.omega = vector3(t, "omega");
+  }
+  if (root.has("gravity")) p.gravity = vector3(root, "gravity");
+  if (root.has("static")) {
+    table_reader t(doc, root.table("static", false), "static");
+    t.expect({"load_factors"});
+    if (t.has("load_factors")) {
+      c.load_factors = t.numbers("load_factors");
+      if (c.load_factors.empty()) t.fail("load_factors", "needs at least one factor");
     }
   }
-  if (auto* n = root.get("distributed_load")) {
-    const auto* a = n->as_array();
-    if (!a || !a->is_array_of_tables())
-      rd.fail(reader::line(*n), "distributed_load", "expected [[distributed_load]] tables");
-    for (std::size_t k = 0; k < a->size(); ++k) {
-      const std::string key = "distributed_load[" + std::to_string(k) + "]";
-      const auto& t = *(*a)[k].as_table();
-      c.lines[key] = reader::line((*a)[k]);
-      rd.keys(t, key, {"from", "to", "force", "moment", "follower"});
-      blade::distributed_load dl;
-      if (auto* f = t.get("from")) dl.s_begin = rd.number(*f, key + ".from");
-      if (auto* f = t.get("to")) dl.s_end = rd.number(*f, key + ".to");
-      if (auto* f = t.get("force")) dl.force = rd.vector3(*f, key + ".force");
-      if (auto* f = t.get("moment")) dl.moment = rd.vector3(*f, key + ".moment");
-      if (auto* f = t.get("follower")) dl.follower = rd.boolean(*f, key + ".follower");
-      p.distributed_loads.push_back(dl);
-    }
+  if (root.has("modal")) {
+    table_reader t(doc, root.table("modal", false), "modal");
+    t.expect({"modes", "method"});
+    c.modes = static_cast<int>(t.integer_or("modes", c.modes, 1, 1000));
+    const auto s = t.choice_or("method", "auto", {"auto", "dense", "arnoldi"});
+    c.modal_method = s == "dense"     ? blade::modal_method::dense
+                     : s == "arnoldi" ? blade::modal_method::arnoldi
+                                      : blade::modal_method::automatic;
   }
-  if (auto* n = root.get("rotation")) {
-    const auto& t = rd.table(*n, "rotation");
-    rd.keys(t, "rotation", {"omega"});
-    if (auto* o = t.get("omega")) p.omega = rd.vector3(*o, "rotation.omega");
-  }
-  if (auto* n = root.get("gravity")) p.gravity = rd.vector3(*n, "gravity");
-  if (auto* n = root.get("static")) {
-    const auto& t = rd.table(*n, "static");
-    rd.keys(t, "static", {"load_factors"});
-    if (auto* f = t.get("load_factors")) {
-      c.load_factors = rd.numbers(*f, "static.load_factors");
-      if (c.load_factors.empty())
-        rd.fail(reader::line(*f), "static.load_factors", "needs at least one factor");
-    }
-  }
-  if (auto* n = root.get("modal")) {
-    const auto& t = rd.table(*n, "modal");
-    rd.keys(t, "modal", {"modes", "method"});
-    if (auto* f = t.get("modes")) {
-      const long long m = rd.integer(*f, "modal.modes");
-      if (m < 1 || m > 1000) rd.fail(reader::line(*f), "modal.modes", "must be in 1..1000");
-      c.modes = static_cast<int>(m);
-    }
-    if (auto* f = t.get("method")) {
-      const auto s = rd.choice(*f, "modal.method", {"auto", "dense", "arnoldi"});
-      c.modal_method = s == "dense"     ? blade::modal_method::dense
-                       : s == "arnoldi" ? blade::modal_method::arnoldi
-                                        : blade::modal_method::automatic;
-    }
-  }
-  const auto* tn = root.get("transient");
-  if (c.analysis == beam_case::analysis_kind::transient && !tn)
-    rd.fail(1, "transient", "missing: analysis = \"transient\" needs a [transient] table");
-  if (tn) {
-    const auto& t = rd.table(*tn, "transient");
-    rd.keys(t, "transient", {"dt", "steps", "initial", "rho_inf", "output_every"});
-    const std::size_t tl = reader::line(*tn);
-    const auto* d = t.get("dt");
-    if (!d) rd.fail(tl, "transient.dt", "missing");
-    c.dt = rd.positive(*d, "transient.dt");
-    const auto* st = t.get("steps");
-    if (!st) rd.fail(tl, "transient.steps", "missing");
-    const long long ns = rd.integer(*st, "transient.steps");
-    if (ns < 1 || ns > 100000000) rd.fail(reader::line(*st), "transient.steps", "must be >= 1");
+  if (c.analysis == beam_case::analysis_kind::transient && !root.has("transient"))
+    doc.fail("transient", 1, "missing: analysis = \"transient\" needs a [transient] table");
+  if (root.has("transient")) {
+    table_reader t(doc, root.table("transient", false), "transient");
+    t.expect({"dt", "steps", "initial", "rho_inf", "output_every"});
+    c.dt = positive(t, "dt");
+    const toml::node& st = t.require("steps");
+    if (!st.is_integer())
+      t.fail("steps", "expected an integer, found " + std::string(toml_type_name(st)));
+    const auto ns = *st.value<std::int64_t>();
+    if (ns < 1) t.fail("steps", "must be >= 1, got " + std::to_string(ns));
+    if (ns > max_transient_steps)
+      t.fail("steps", "must be at most " + std::to_string(max_transient_steps) + ", got " +
+                          std::to_string(ns) +
+                          ": split the run into several cases, or take a longer dt");
     c.steps = static_cast<int>(ns);
-    if (auto* f = t.get("initial"))
-      c.released = rd.choice(*f, "transient.initial", {"rest", "released"}) == "released";
-    if (auto* f = t.get("rho_inf")) {
-      c.transient.rho_inf = rd.number(*f, "transient.rho_inf");
-      if (c.transient.rho_inf < 0 || c.transient.rho_inf > 1)
-        rd.fail(reader::line(*f), "transient.rho_inf", "must be in [0, 1]");
+    if (!std::isfinite(c.dt * static_cast<double>(c.steps)))
+      t.fail("dt", "dt times steps (the end time) is not finite");
+    c.released = t.choice_or("initial", "rest", {"rest", "released"}) == "released";
+    if (t.has("rho_inf")) {
+      c.transient.rho_inf = t.number("rho_inf");
+      if (c.transient.rho_inf < 0 || c.transient.rho_inf > 1) t.fail("rho_inf", "must be in [0, 1]");
     }
-    if (auto* f = t.get("output_every")) {
-      const long long oe = rd.integer(*f, "transient.output_every");
-      if (oe < 1) rd.fail(reader::line(*f), "transient.output_every", "must be >= 1");
-      c.output_every = static_cast<int>(oe);
-    }
+    c.output_every = static_cast<int>(t.integer_or("output_every", 1, 1, max_transient_steps));
   }
-  if (auto* n = root.get("solver")) {
-    const auto& t = rd.table(*n, "solver");
-    rd.keys(t, "solver", {"tolerance", "max_iterations", "max_bisections"});
-    if (auto* f = t.get("tolerance")) c.newton.tolerance = rd.positive(*f, "solver.tolerance");
-    if (auto* f = t.get("max_iterations")) {
-      const long long m = rd.integer(*f, "solver.max_iterations");
-      if (m < 1) rd.fail(reader::line(*f), "solver.max_iterations", "must be >= 1");
-      c.newton.max_iterations = static_cast<int>(m);
-    }
-    if (auto* f = t.get("max_bisections")) {
-      const long long m = rd.integer(*f, "solver.max_bisections");
-      if (m < 0) rd.fail(reader::line(*f), "solver.max_bisections", "must be >= 0");
-      c.newton.max_bisections = static_cast<int>(m);
-    }
+  if (root.has("solver")) {
+    table_reader t(doc, root.table("solver", false), "solver");
+    t.expect({"tolerance", "max_iterations", "max_bisections"});
+    if (t.has("tolerance")) c.newton.tolerance = positive(t, "tolerance");
+    c.newton.max_iterations =
+        static_cast<int>(t.integer_or("max_iterations", c.newton.max_iterations, 1, 100000));
+    c.newton.max_bisections =
+        static_cast<int>(t.integer_or("max_bisections", c.newton.max_bisections, 0, 60));
     c.transient.newton.tolerance = c.newton.tolerance;
-    if (t.contains("max_iterations")) c.transient.newton.max_iterations = c.newton.max_iterations;
+    if (t.has("max_iterations")) c.transient.newton.max_iterations = c.newton.max_iterations;
   }
   if (c.analysis != beam_case::analysis_kind::static_analysis) {
     bool mass = false;
     for (const auto& s : p.sections) mass = mass || !s.mass.isZero(0);
     if (!mass)
-      rd.fail(c.line_of("section"), "section.mass_per_length",
-              "a " + kind + " analysis needs mass (mass_per_length > 0)");
+      doc.fail("section.mass_per_length", c.line_of("section"),
+               "a " + kind + " analysis needs mass (mass_per_length > 0)");
   }
 }
 
@@ -458,28 +347,17 @@ inline void parse(beam_case& c, const toml::table& root, const std::string& path
 AZIMUTH_BEAM_DECL beam_case parse_beam_case(std::string_view text, const std::string& path) {
   beam_case c;
   c.path = path;
-  toml::table root;
-  // toml++ 3.3 must not see a table header that cannot start a key (its assertion, undefined
-  // behaviour with NDEBUG: io/toml_errors.hpp)
-  if (const auto line = ::azimuth::io::detail::bad_table_header_line(text))
-    throw file_error(path, line,
-                     "TOML syntax: a table header must start with a key (letters, digits, _ or -, "
-                     "or a quoted key)");
-  try {
-    root = toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    throw file_error(path, e.source().begin.line, "TOML syntax: " + std::string(e.description()));
-  }
-  detail_beam_case::parse(c, root, path);
+  const toml_document doc = toml_document::parse(text, path);
+  detail_beam_case::parse(c, doc);
   return c;
 }
 
 AZIMUTH_BEAM_DECL beam_case read_beam_case(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw file_error(path, 0, "cannot open for reading");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_beam_case(ss.str(), path);
+  const toml_document doc = toml_document::parse_file(path);
+  beam_case c;
+  c.path = path;
+  detail_beam_case::parse(c, doc);
+  return c;
 }
 
 AZIMUTH_BEAM_DECL blade::hodges_beam make_beam(const beam_case& c) {
@@ -491,15 +369,26 @@ AZIMUTH_BEAM_DECL blade::hodges_beam make_beam(const beam_case& c) {
 }
 
 AZIMUTH_BEAM_DECL beam_case_result run_beam_case(const beam_case& c,
-                                                 const blade::hodges_beam& beam) {
+                                                 const blade::hodges_beam& beam,
+                                                 const beam_progress_fn& progress) {
   using kind = beam_case::analysis_kind;
+  using azimuth::detail::fmt;
   beam_case_result out;
   auto ws = beam.make_workspace();
   auto s = beam.rest_state();
+  // what failed, for a divergence_error: "<case>: <where>: <the solver's message>"
+  const auto failed = [&](const std::string& where, const divergence_error& e) {
+    throw divergence_error(c.path + ": " + where + ": " + e.what());
+  };
   try {
+    if (c.analysis == kind::transient) beam.validate_time_step(c.dt);
     if (c.analysis == kind::static_analysis) {
       for (double f : c.load_factors) {
-        beam.solve_static(s, ws, f, c.newton);
+        try {
+          beam.solve_static(s, ws, f, c.newton);
+        } catch (const divergence_error& e) {
+          failed("static solve at load factor " + fmt(f) + " ([static] load_factors)", e);
+        }
         out.newton_iterations += ws.iterations();
         out.factors.push_back(f);
         out.states.push_back(s);
@@ -510,24 +399,38 @@ AZIMUTH_BEAM_DECL beam_case_result run_beam_case(const beam_case& c,
     // through [static] load_factors) for modal and "released", without them for "rest".
     const bool loaded = c.analysis == kind::modal || c.released;
     const bool needs_solve = loaded || c.params.omega.norm() > 0;
+    const std::string purpose =
+        c.analysis == kind::modal ? "the steady state of the modal analysis"
+                                  : "the steady state the transient starts from";
     if (needs_solve) {
-      if (loaded) {
-        for (double f : c.load_factors) beam.solve_static(s, ws, f, c.newton);
-      } else {
-        beam.solve_static(s, ws, 0.0, c.newton);
+      const std::vector<double> factors = loaded ? c.load_factors : std::vector<double>{0.0};
+      for (double f : factors) {
+        try {
+          beam.solve_static(s, ws, f, c.newton);
+        } catch (const divergence_error& e) {
+          failed(purpose + ", load factor " + fmt(f), e);
+        }
       }
       out.newton_iterations += ws.iterations();
     }
     out.steady = s;
     if (c.analysis == kind::modal) {
-      out.modes = blade::beam_modes(beam, s, ws, c.modes, c.modal_method);
+      try {
+        out.modes = blade::beam_modes(beam, s, ws, c.modes, c.modal_method);
+      } catch (const divergence_error& e) {
+        failed("modal analysis", e);
+      }
       return out;
     }
     // Transient: loads on ("rest") or off ("released") from t = 0.
     const blade::beam_drive drive = beam.drive(c.released ? 0.0 : 1.0);
     s.time = 0;
     s.work = 0;
-    beam.start_transient(s, ws, drive);
+    try {
+      beam.start_transient(s, ws, drive);
+    } catch (const divergence_error& e) {
+      failed("the initial rates of the transient", e);
+    }
     const int tip = beam.node_count() - 1;
     auto sample = [&] {
       beam_sample b;
@@ -542,14 +445,22 @@ AZIMUTH_BEAM_DECL beam_case_result run_beam_case(const beam_case& c,
     sample();
     out.states.push_back(s);
     out.state_times.push_back(s.time);
+    const auto t0 = std::chrono::steady_clock::now();
     for (int k = 1; k <= c.steps; ++k) {
-      beam.step(s, ws, c.dt, drive, blade::no_station_loads{}, c.transient);
+      try {
+        beam.step(s, ws, c.dt, drive, blade::no_station_loads{}, c.transient);
+      } catch (const divergence_error& e) {
+        failed("transient step " + std::to_string(k) + " of " + std::to_string(c.steps), e);
+      }
       out.newton_iterations += ws.iterations();
       sample();
       if (k % c.output_every == 0) {
         out.states.push_back(s);
         out.state_times.push_back(s.time);
       }
+      if (progress)
+        progress({k, c.steps, s.time,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
     }
   } catch (const parameter_error& e) {
     c.rethrow(e);
@@ -573,10 +484,12 @@ AZIMUTH_BEAM_DECL void write_beam_csv(const beam_case& c, const blade::hodges_be
       }
     }
   } else if (c.analysis == kind::modal) {
-    csv_writer w(path, {"mode", "omega_rad_s", "frequency_hz", "damping_ratio"});
+    csv_writer w(path, {"mode", "omega_rad_s", "frequency_hz", "damping_ratio", "kind",
+                        "dominant"});
     for (std::size_t k = 0; k < r.modes.size(); ++k)
       w.write_row({std::to_string(k + 1), field(r.modes[k].frequency),
-                   field(r.modes[k].frequency / (2 * pi)), field(r.modes[k].damping_ratio)});
+                   field(r.modes[k].frequency / (2 * pi)), field(r.modes[k].damping_ratio),
+                   blade::to_string(r.modes[k].kind), blade::to_string(r.modes[k].dominant)});
   } else {
     csv_writer w(
         path, {"t", "ux", "uy", "uz", "rx", "ry", "rz", "kinetic_energy", "strain_energy", "work"});

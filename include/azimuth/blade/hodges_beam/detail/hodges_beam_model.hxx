@@ -30,6 +30,39 @@ inline void check_section(const beam_section& s, const std::string& name) {
   check(s.mass, "mass");
 }
 
+/// The largest ratio of a section's stiffnesses, all in N m^2 (EA L^2, GA2 L^2, GA3 L^2, GJ, EI2,
+/// EI3 with L the beam's length, from the compliance diagonal) that the beam's equations resolve
+/// in double precision with digits to spare: beyond it the soft components are round-off.
+inline constexpr double max_stiffness_ratio = 1e15;
+
+/// Throws parameter_error("<name>.<EA|GA2|GA3|GJ|EI2|EI3>") naming the softest component of a
+/// section whose stiffnesses span more than max_stiffness_ratio on a beam of length `length`.
+inline void check_stiffness_spread(const beam_section& s, const std::string& name, double length) {
+  static const char* comp[6] = {"EA", "GA2", "GA3", "GJ", "EI2", "EI3"};
+  int soft = -1, stiff = -1;
+  double lo = 0, hi = 0;
+  for (int k = 0; k < 6; ++k) {
+    const double c = s.compliance(k, k);
+    if (!(c > 0)) continue;  // a rigid component
+    const double v = (k < 3 ? length * length : 1.0) / c;
+    if (soft < 0 || v < lo) soft = k, lo = v;
+    if (stiff < 0 || v > hi) stiff = k, hi = v;
+  }
+  if (soft < 0 || hi <= max_stiffness_ratio * lo) return;
+  using azimuth::detail::fmt;
+  throw parameter_error(
+      name + "." + comp[soft],
+      std::string("the stiffness ") + comp[soft] + " = " +
+          fmt(soft < 3 ? lo / (length * length) : lo) + (soft < 3 ? " N" : " N m^2") + " is " +
+          fmt(lo / hi) + " of " + comp[stiff] + (stiff < 3 ? " L^2" : "") + " = " + fmt(hi) +
+          " N m^2 (L = " + fmt(length) +
+          " m, the beam's length): the section's stiffnesses span more than " +
+          fmt(max_stiffness_ratio) +
+          ", beyond what double precision resolves in the beam's equations (the soft "
+          "component's deformation would be round-off). Make it stiffer, or the stiff one "
+          "rigid (a zero row of the compliance)");
+}
+
 inline void check_axes(const mat3& a, const std::string& name) {
   if (!a.allFinite() || (a.transpose() * a - mat3::Identity()).cwiseAbs().maxCoeff() > 1e-9 ||
       a.determinant() < 0)
@@ -51,6 +84,9 @@ AZIMUTH_BEAM_DECL hodges_beam::hodges_beam(hodges_beam_params p) : p_(std::move(
   detail_beam::check_axes(p_.tip.rotation_axes, "tip.rotation_axes");
   sys_.line = build_reference_line(p_);
   const auto& line = sys_.line;
+  for (std::size_t k = 0; k < p_.sections.size(); ++k)
+    detail_beam::check_stiffness_spread(p_.sections[k], "section[" + std::to_string(k) + "]",
+                                        line.length);
   const int n_el = static_cast<int>(line.elements.size());
   for (const auto& eg : line.elements) {
     if (!(eg.length > 1e-12 * line.length))

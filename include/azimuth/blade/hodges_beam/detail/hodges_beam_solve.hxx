@@ -53,18 +53,40 @@ bool hodges_beam::newton(vecx& x, workspace& ws, Eval&& eval, const newton_setti
   double prev_res = std::numeric_limits<double>::infinity(), prev_stp = prev_res;
   bool last_reused = false;  // the last update was made with an older factorization
   int fresh_count = 0;
+  const auto scaled_residual = [&] {
+    // NaN-propagating maximum (Eigen's maxCoeff may skip a NaN)
+    double m = 0;
+    for (int j = 0; j < sys_.size(); ++j) {
+      const double v = std::abs(ws.r_[j] / rr[j]);
+      if (!(v <= m)) m = v;
+    }
+    return m;
+  };
+  bool step_small = false;  // the last increment was below the step tolerance
   for (int it = 0; fresh_count < st.max_iterations && it < 3 * st.max_iterations; ++it) {
     ws.iterations_ = it + 1;
     bool have_lu = may_reuse && ws.lu_reusable_;
-    eval(x, ws.r_, have_lu ? nullptr : ws.jac_.valuePtr());
-    res = (ws.r_.array() / rr.array()).abs().maxCoeff();
+    if (step_small) {
+      // Converged only if the equations hold at the new iterate: a small increment alone may
+      // come from an ill-conditioned tangent (a stall, e.g. a bending stiffness 1e-20 of the
+      // others) rather than from a solution.
+      eval(x, ws.r_, nullptr);
+      res = scaled_residual();
+      if (res <= st.residual_tolerance) return true;
+      if (!std::isfinite(res)) return false;
+      if (!have_lu) eval(x, ws.r_, ws.jac_.valuePtr());
+    } else {
+      eval(x, ws.r_, have_lu ? nullptr : ws.jac_.valuePtr());
+      res = scaled_residual();
+    }
+    step_small = false;
     if (last_reused && !(res < prev_res)) {
       // The update made with an old factorization did not reduce the residual: undo it and
       // continue from there with a fresh Jacobian.
       x = ws.xdsave_;
       ws.lu_reusable_ = have_lu = false;
       eval(x, ws.r_, ws.jac_.valuePtr());
-      res = (ws.r_.array() / rr.array()).abs().maxCoeff();
+      res = scaled_residual();
     }
     if (!std::isfinite(res)) return false;
     if (res < 1e-14) {
@@ -109,17 +131,26 @@ bool hodges_beam::newton(vecx& x, workspace& ws, Eval&& eval, const newton_setti
         if (!nc.prescribed[3 + k]) n2 += ws.dx_[o + k] * ws.dx_[o + k];
       dc = std::max(dc, std::sqrt(n2));
     }
+    // An increment too large to measure (squares overflowing) is a failure, not a zero step.
+    if (!std::isfinite(dc)) return false;
     if (dc > st.max_rotation_step) ws.dx_ *= st.max_rotation_step / dc;
     last_reused = have_lu;
     if (last_reused) ws.xdsave_ = x;
     x += ws.dx_;
     stp = (ws.dx_.array() / cr.array()).abs().maxCoeff();
+    if (!x.allFinite()) return false;
     if (rescale_nodes) rescale(x, nullptr);
-    if (stp < st.tolerance) return true;
+    step_small = stp < st.tolerance;
     // A chord iteration that contracts slowly gets a fresh Jacobian at the next iterate.
-    if (may_reuse && stp > reuse->reuse_contraction * prev_stp) ws.lu_reusable_ = false;
+    if (may_reuse && !step_small && stp > reuse->reuse_contraction * prev_stp)
+      ws.lu_reusable_ = false;
     prev_res = res;
     prev_stp = stp;
+  }
+  if (step_small) {  // the last iterate's increment was small: do the equations hold there?
+    eval(x, ws.r_, nullptr);
+    res = scaled_residual();
+    return res <= st.residual_tolerance;
   }
   return false;
 }
@@ -252,10 +283,28 @@ AZIMUTH_BEAM_DECL void hodges_beam::start_transient_impl(state& s, workspace& ws
   s.x_dot = xd;
 }
 
+AZIMUTH_BEAM_DECL void hodges_beam::validate_time_step(double dt, double t) const {
+  using azimuth::detail::fmt;
+  require_positive(dt, "dt");
+  const double ts = time_scale();
+  if (!(dt <= max_step_in_time_scales * ts))
+    throw parameter_error(
+        "dt", "dt = " + fmt(dt) + " s is " + fmt(dt / ts) + " times the beam's time scale " +
+                  fmt(ts) +
+                  " s (1 / max(sqrt(EI / (m L^4)), |omega|)): over so long a step the inertia "
+                  "drops below round-off in the step's equations (their tangent is then the "
+                  "static one, singular for a free rigid motion). Take dt below " +
+                  fmt(max_step_in_time_scales) +
+                  " time scales, or a static analysis for the long-time limit");
+  if (!(t + dt > t))
+    throw parameter_error("dt", "dt = " + fmt(dt) + " s no longer advances the time t = " +
+                                    fmt(t) + " s (below its round-off): take a larger dt");
+}
+
 AZIMUTH_BEAM_DECL void hodges_beam::step_impl(state& s, workspace& ws, double dt, drive_ref drive,
                                               loads_ref loads, const transient_settings& st) const {
   using namespace azimuth::detail;
-  require_positive(dt, "dt");
+  validate_time_step(dt, s.time);
   if (!(st.rho_inf >= 0 && st.rho_inf <= 1))
     throw parameter_error("rho_inf", "must be in [0, 1], got " + azimuth::detail::fmt(st.rho_inf));
   const double rho = st.rho_inf;

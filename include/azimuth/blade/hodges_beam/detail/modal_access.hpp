@@ -6,7 +6,10 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <complex>
+#include <string>
 #include <vector>
 
 #include "azimuth/blade/hodges_beam/modal.hpp"
@@ -60,7 +63,10 @@ struct beam_access {
       if (factored) {
         vecx probe = vecx::Ones(n);
         probe = ws.lu_->solve(probe);
-        factored = probe.allFinite();
+        // A singular K (a free rigid motion: a lag hinge at the rotation axis) may factorize
+        // with a round-off pivot: its solutions are then huge (1e21 in the scaled unknowns,
+        // against 1e7 for the stiff hinged blade of case D), and the eigenvalues garbage.
+        factored = probe.allFinite() && probe.cwiseAbs().maxCoeff() <= 1e12;
       }
     }
     if (!factored)
@@ -74,32 +80,40 @@ struct beam_access {
     const eigenpairs ep = use_dense ? dense(beam, ws, m) : arnoldi(beam, ws, m, count);
     ws.jac_ = sys.pattern;  // the workspace's own matrix and LU are rebuilt on next use
     ws.analyzed_ = false;
-    if (ep.mu.empty()) return {};
+    if (ep.mu.empty())
+      throw divergence_error(
+          "hodges_beam modes: the eigensolver found no eigenvalue (" + std::to_string(nd) +
+          " differential unknowns); try method = \"dense\" or more elements");
     const double mu_max = std::abs(ep.mu.front());
     const double tol = 1e-6 * rate_ref;
     struct cand {
       std::complex<double> lambda;
       int index;
+      bool rigid;
     };
     std::vector<cand> cands;
     for (int i = 0; i < static_cast<int>(ep.mu.size()); ++i) {
+      if (!std::isfinite(std::abs(ep.mu[i])))
+        throw divergence_error("hodges_beam modes: the eigensolver returned a non-finite value");
       if (std::abs(ep.mu[i]) <= 1e-12 * mu_max) continue;  // infinite eigenvalue
       const std::complex<double> lam = sigma - 1.0 / ep.mu[i];
-      if (lam.imag() > tol || (std::abs(lam.imag()) <= tol && std::abs(lam) > tol))
-        cands.push_back({lam, i});
+      if (std::abs(lam) <= tol)
+        cands.push_back({lam, i, true});  // zero: a free rigid motion
+      else if (lam.imag() > tol || std::abs(lam.imag()) <= tol)
+        cands.push_back({lam, i, false});  // one of each conjugate pair, and real ones
     }
-    std::sort(cands.begin(), cands.end(), [](const cand& x, const cand& y) {
+    std::stable_sort(cands.begin(), cands.end(), [](const cand& x, const cand& y) {
+      if (x.rigid != y.rigid) return x.rigid;
       const double fx = std::abs(x.lambda.imag()), fy = std::abs(y.lambda.imag());
       if (std::abs(fx - fy) > 1e-12 * std::abs(y.lambda)) return fx < fy;
       return std::abs(x.lambda) < std::abs(y.lambda);
     });
     std::vector<beam_mode> out;
+    int elastic = 0;
+    std::vector<cvec> rigid_shapes;
     for (const auto& c : cands) {
-      if (static_cast<int>(out.size()) >= count) break;
+      if (!c.rigid && elastic >= count) break;
       beam_mode md;
-      md.eigenvalue = c.lambda;
-      md.frequency = std::abs(c.lambda.imag()) > tol ? std::abs(c.lambda.imag()) : 0.0;
-      md.damping_ratio = -c.lambda.real() / std::abs(c.lambda);
       cvec full = ep.vectors.col(c.index);
       for (int j = 0; j < n; ++j) full[j] *= sys.col_ref[j];
       double bigu = 0, bigc = 0;
@@ -124,9 +138,69 @@ struct beam_access {
           md.displacement[i] /= big;
           md.rotation[i] /= big;
         }
+      if (c.rigid) {
+        // A rigid motion is a zero eigenvalue, often defective (a free rotation and its rate):
+        // the eigensolver may return it more than once with one shape. Report it once.
+        cvec shape(6 * sys.node_count());
+        for (int i = 0; i < sys.node_count(); ++i) {
+          shape.segment<3>(6 * i) = md.displacement[i] / sys.length_ref;
+          shape.segment<3>(6 * i + 3) = md.rotation[i];
+        }
+        shape.normalize();
+        bool seen = false;
+        for (const auto& r : rigid_shapes) seen = seen || std::abs(r.dot(shape)) > 0.99;
+        if (seen) continue;
+        rigid_shapes.push_back(shape);
+        md.kind = blade::mode_kind::rigid;
+        md.eigenvalue = 0;
+        md.frequency = 0;
+        md.damping_ratio = 0;
+      } else {
+        md.kind = blade::mode_kind::elastic;
+        md.eigenvalue = c.lambda;
+        md.frequency = std::abs(c.lambda.imag()) > tol ? std::abs(c.lambda.imag()) : 0.0;
+        md.damping_ratio = -c.lambda.real() / std::abs(c.lambda);
+        ++elastic;
+      }
+      classify(beam, md);
       out.push_back(std::move(md));
     }
+    if (elastic == 0 && out.empty())
+      throw divergence_error("hodges_beam modes: no mode found among " +
+                             std::to_string(ep.mu.size()) +
+                             " eigenvalues (all infinite?); try method = \"dense\"");
     return out;
+  }
+
+  /// The kinetic-energy shares of flap, lag, torsion and axial motion of a mode and the largest
+  /// one: per element, the mode's midpoint displacement and rotation in the element's section
+  /// axes (1, 2, 3), weighted by the element's mass per length m (translations) and its
+  /// rotary inertia i1, i2, i3 (rotations, the diagonal of the section mass matrix) times its
+  /// length; flap = u3 and theta2, lag = u2 and theta3, torsion = theta1, axial = u1. A massless
+  /// beam (statics only) leaves the shares equal.
+  static void classify(const hodges_beam& beam, beam_mode& md) {
+    const auto& sys = beam.sys_;
+    std::array<double, 4> e{};
+    for (int k = 0; k < sys.element_count(); ++k) {
+      const auto& ed = sys.elements[k];
+      const Eigen::Vector3cd u = 0.5 * (md.displacement[k] + md.displacement[k + 1]);
+      const Eigen::Vector3cd th = 0.5 * (md.rotation[k] + md.rotation[k + 1]);
+      const Eigen::Vector3cd ul = ed.cab.transpose().cast<std::complex<double>>() * u;
+      const Eigen::Vector3cd tl = ed.cab.transpose().cast<std::complex<double>>() * th;
+      const double m = ed.mass(0, 0) * ed.length;
+      const auto in = [&](int q) { return ed.mass(3 + q, 3 + q) * ed.length; };
+      e[0] += m * std::norm(ul[2]) + in(1) * std::norm(tl[1]);  // flap
+      e[1] += m * std::norm(ul[1]) + in(2) * std::norm(tl[2]);  // lag
+      e[2] += in(0) * std::norm(tl[0]);                         // torsion
+      e[3] += m * std::norm(ul[0]);                             // axial
+    }
+    const double total = e[0] + e[1] + e[2] + e[3];
+    int best = 0;
+    for (int q = 0; q < 4; ++q) {
+      md.energy_share[q] = total > 0 ? e[q] / total : 0.25;
+      if (md.energy_share[q] > md.energy_share[best]) best = q;
+    }
+    md.dominant = static_cast<blade::mode_direction>(best);
   }
 };
 

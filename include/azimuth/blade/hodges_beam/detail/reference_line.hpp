@@ -143,6 +143,12 @@ inline reference_line build_reference_line(const blade::hodges_beam_params& p) {
       if (!sg.center.allFinite()) throw parameter_error(pre + "center", "must be finite");
       if (!(sg.angle > 0) || !std::isfinite(sg.angle))
         throw parameter_error(pre + "angle_deg", "must be > 0");
+      if (!(sg.angle <= 2 * pi * (1 + 1e-12)))
+        throw parameter_error(pre + "angle_deg",
+                              "must be in (0, 360] deg, got " +
+                                  azimuth::detail::fmt(sg.angle * 180 / pi) +
+                                  " deg: an arc of more than a full turn lies on itself "
+                                  "(a circle is planar); use several segments for a helix");
       t = sg.tangent.normalized();
       const vec3 r = start - sg.center;
       g.radius = r.norm();
