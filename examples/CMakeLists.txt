@@ -133,6 +133,17 @@ if(AZIMUTH_BUILD_TESTS)
              COMMAND beam ${PROJECT_SOURCE_DIR}/tests/data/beam/unknown_key.toml)
     set_tests_properties(example_beam_bad_case PROPERTIES WILL_FAIL TRUE)
   endif()
+  if(TARGET beam)
+    # an output that is the input case is refused (exit 1) and the case left as it was
+    configure_file(${CMAKE_CURRENT_SOURCE_DIR}/beam/cases/a_elastica.toml
+                   ${CMAKE_CURRENT_BINARY_DIR}/beam_own_output.toml COPYONLY)
+    add_test(NAME example_beam_output_is_input
+             COMMAND ${CMAKE_COMMAND}
+                     "-DCOMMAND=$<TARGET_FILE:beam>;${CMAKE_CURRENT_BINARY_DIR}/beam_own_output.toml;--csv;${CMAKE_CURRENT_BINARY_DIR}/./beam_own_output.toml"
+                     -DSTATUS=1 -DEXPECT=refusing\ to\ overwrite
+                     -DFILE=${CMAKE_CURRENT_BINARY_DIR}/beam_own_output.toml
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exit_status.cmake)
+  endif()
   # Command-line errors exit with status 2 (azimuth_examples/cli_exit.hpp), --help with 0.
   set(azimuth_cli_checks)
   if(TARGET beam)

@@ -265,6 +265,13 @@ TEST_CASE("malformed files: file_error with the file name and the 1-based line")
       {"cld_mach_negative.cld", 5, ">= 0"},
       {"c81_damaged_header.c81", 1, "fixed format"},
       {"c81_shifted_header.c81", 3, "read as the free C81 format"},
+      // issue 18: radians in a degree format, negative drag, absurd magnitudes
+      {"cld_radians.cld", 7, "are the angles in radians?"},
+      {"c81_radians.c81", 3, "are the angles in radians?"},
+      {"c81_free_radians.c81", 3, "are the angles in radians?"},
+      {"cld_negative_cd.cld", 10, "CD = -0.5 is negative"},
+      {"c81_cl_absurd.c81", 4, "CL = 99999 is beyond the plausible range [-5, 5]"},
+      {"c81_free_cm_absurd.c81", 13, "CM = 5 is beyond the plausible range [-2, 2]"},
   };
   for (const bad& b : cases) {
     const std::string path = test_dir + "/" + b.file;

@@ -5,12 +5,14 @@
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "azimuth/airfoil/cld.hpp"
+#include "azimuth/airfoil/radial.hpp"
 #include "azimuth/airfoil/table.hpp"
 
 using namespace azimuth;
@@ -502,4 +504,83 @@ TEST_CASE("table: an axis with subnormal spacing still interpolates (found by fu
   const table t(d);
   CHECK(t.coefficients(0.0, 0.5e-310).cl == Approx(1.5));
   CHECK(t.coefficients(0.1, 1.0).cl == Approx(3.0));
+}
+
+TEST_CASE("table: implausible coefficients and radians for degrees are parameter errors",
+          "[guards]") {
+  const std::vector<double> a{-0.2, 0.0, 0.2}, m{0.0};
+  const std::vector<double> cl{-1.2, 0.0, 1.2}, cd{0.02, 0.01, 0.02}, cm{0.01, 0.0, -0.01};
+  auto error_of = [&](std::vector<double> alpha, std::vector<double> l, std::vector<double> d,
+                      std::vector<double> c) {
+    try {
+      (void)make_table_data("foil", alpha, m, l, d, c);
+    } catch (const parameter_error& e) {
+      return std::pair<std::string, std::string>(e.parameter(), e.what());
+    }
+    return std::pair<std::string, std::string>();
+  };
+  CHECK(error_of(a, cl, cd, cm).first.empty());
+  // the bounds are inclusive: |CL| = 5, CD = 0 and 3, |CM| = 2 pass
+  CHECK(error_of(a, {-5.0, 0.0, 5.0}, {0.0, 0.0, 3.0}, {-2.0, 0.0, 2.0}).first.empty());
+  auto e = error_of(a, cl, {0.02, -0.5, 0.02}, cm);
+  CHECK(e.first == "table_data.cd.values");
+  CHECK_THAT(e.second, Catch::Contains("CD = -0.5 is negative") && Catch::Contains("'foil'") &&
+                           Catch::Contains("alpha 0 deg"));
+  CHECK(error_of(a, cl, {0.02, 3.5, 0.02}, cm).first == "table_data.cd.values");
+  CHECK(error_of(a, {-1.0, 0.0, 99999.0}, cd, cm).first == "table_data.cl.values");
+  CHECK(error_of(a, cl, cd, {0.0, 0.0, -2.5}).first == "table_data.cm.values");
+  // radians converted to radians again: +-0.35 "deg" with a stall-sized CL change
+  const std::vector<double> tiny{deg_to_rad(-0.35), 0.0, deg_to_rad(0.35)};
+  e = error_of(tiny, cl, cd, cm);
+  CHECK(e.first == "table_data.cl.alpha");
+  CHECK_THAT(e.second, Catch::Contains("radians?"));
+  // a narrow axis with a physical slope (0.1 per degree) is fine, and so is a flat CL
+  CHECK(error_of(tiny, {-0.035, 0.0, 0.035}, cd, cm).first.empty());
+  CHECK(error_of(tiny, {0.3, 0.3, 0.3}, cd, cm).first.empty());
+  // the same CL change over 7 deg (beyond 2 pi deg: a radian axis cannot span it) is taken
+  const std::vector<double> wide{deg_to_rad(-3.5), 0.0, deg_to_rad(3.5)};
+  CHECK(error_of(wide, cl, cd, cm).first.empty());
+}
+
+TEST_CASE("mach_range: tables, thin airfoil, run-time choice and radial distributions") {
+  const std::vector<double> a{-0.2, 0.0, 0.2};
+  const std::vector<double> v6{0.0, 0.01, 0.0, 0.0, 0.01, 0.0};
+  table_data d = make_table_data("x", a, {0.1, 0.7}, v6, v6, v6);
+  const table t(d);
+  CHECK(t.mach_range().min == 0.1);
+  CHECK(t.mach_range().max == 0.7);
+  CHECK(airfoil::mach_range(t).contains(0.7));
+  CHECK_FALSE(airfoil::mach_range(t).contains(0.71));
+  CHECK_FALSE(airfoil::mach_range(t).contains(std::nan("")));
+  // separate grids: the intersection of those with two or more Mach numbers
+  d.cd = {a, {0.0, 0.3, 0.9}, std::vector<double>(9, 0.01)};
+  d.cm = {a, {0.5}, {0.0, 0.0, 0.0}};  // Mach-independent: no limit
+  const table s(d);
+  CHECK(s.mach_range().min == 0.1);
+  CHECK(s.mach_range().max == 0.7);
+  d.cl = {a, {0.2}, {0.0, 0.0, 0.0}};
+  d.cd = {a, {0.2}, {0.01, 0.01, 0.01}};
+  const table one(d);  // every grid Mach-independent
+  CHECK(one.mach_range().min == 0.0);
+  CHECK(one.mach_range().max == std::numeric_limits<double>::infinity());
+  // the thin airfoil: subsonic theory, up to Mach 1
+  const thin_airfoil thin;
+  CHECK(airfoil::mach_range(thin).min == 0.0);
+  CHECK(airfoil::mach_range(thin).max == 1.0);
+  const any_airfoil at(t), ath(thin);
+  CHECK(at.mach_range().max == 0.7);
+  CHECK(airfoil::mach_range(ath).max == 1.0);
+  // radial: the section at the radius
+  radial_distribution<> r(ath);
+  r.add(0.5, at);
+  CHECK(airfoil::mach_range(r, 0.2).max == 1.0);
+  CHECK(airfoil::mach_range(r, 0.6).max == 0.7);
+  CHECK(airfoil::section_mach_range(r, 0.6).min == 0.1);
+  CHECK(airfoil::section_mach_range(t, 0.6).max == 0.7);
+  // a model that states no range: valid at any Mach number
+  struct plain {
+    airfoil::coefficients coefficients(double, double) const { return {}; }
+  };
+  static_assert(airfoil_model<plain> && !mach_ranged_airfoil<plain>);
+  CHECK(airfoil::mach_range(plain{}).max == std::numeric_limits<double>::infinity());
 }

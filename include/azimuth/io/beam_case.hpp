@@ -57,7 +57,11 @@ struct beam_case {
       const std::size_t k = std::stoul(p.substr(8, close - 8));
       if (k < section_keys.size()) p = section_keys[k] + p.substr(close + 1);
     }
-    throw file_error(path, line_of(p), e.what());
+    // "file:line: key: why", the reader's style (the model's "invalid parameter 'name': " off)
+    std::string why = e.what();
+    const std::string prefix = "invalid parameter '" + e.parameter() + "': ";
+    if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
+    throw file_error(path, line_of(p), p + ": " + why);
   }
 };
 
