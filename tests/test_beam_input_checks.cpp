@@ -52,9 +52,9 @@ TEST_CASE("Beam: absurd loads are divergence errors naming the load factor, neve
   // Before: the overflowing increment was scaled to zero, "converged", all displacements 0.
   const std::string tip_load = "[[load]]\nat = \"tip\"\nforce = [0.0, 0.0, 1e300]\n";
   REQUIRE_THROWS_AS(run(cantilever + tip_load), divergence_error);
-  REQUIRE_THROWS_WITH(run(cantilever + tip_load),
-                      Catch::Contains("case.toml: static solve at load factor 1") &&
-                          Catch::Contains("Try"));
+  REQUIRE_THROWS_WITH(
+      run(cantilever + tip_load),
+      Catch::Contains("case.toml: static solve at load factor 1") && Catch::Contains("Try"));
   const std::string factor =
       "[[load]]\nat = \"tip\"\nforce = [0.0, 0.0, 1.0]\n[static]\nload_factors = [1e300]\n";
   REQUIRE_THROWS_WITH(run(cantilever + factor), Catch::Contains("load factor 1e+300"));
@@ -128,8 +128,8 @@ TEST_CASE("Beam: transient and arc ranges are checked at the input with the real
                "[[segment]]\nkind = \"arc\"\nelements = 4\ntangent = [1.0, 0.0, 0.0]\n"
                "center = [1.0, 1.0, 0.0]\nangle_deg = 1e6\n");
   CHECK(e.line() == 20);
-  CHECK_THAT(e.what(), Catch::Contains("segment[1].angle_deg") &&
-                           Catch::Contains("must be in (0, 360] deg"));
+  CHECK_THAT(e.what(),
+             Catch::Contains("segment[1].angle_deg") && Catch::Contains("must be in (0, 360] deg"));
   CHECK_NOTHROW(io::make_beam(io::parse_beam_case(
       cantilever + "[[segment]]\nkind = \"arc\"\nelements = 16\ntangent = [1.0, 0.0, 0.0]\n"
                    "center = [1.0, 1.0, 0.0]\nangle_deg = 360.0\n",
@@ -184,11 +184,10 @@ TEST_CASE("Beam modes: a blade hinged in flap and lag at the rotation axis", "[b
 
 TEST_CASE("Beam: transient progress reports", "[beam]") {
   io::beam_progress p{250, 1000, 0.025, 2.0};
-  CHECK(io::format_progress(p) ==
-        "step 250 / 1000 (25.0 %), t = 0.025 s, 8 ms per step, ETA 6 s");
+  CHECK(io::format_progress(p) == "step 250 / 1000 (25.0 %), t = 0.025 s, 8 ms per step, ETA 6 s");
   p = {1, 100000000, 1e-4, 0.5};
-  CHECK_THAT(io::format_progress(p), Catch::EndsWith("ETA 1.4e+04 h") ||
-                                         Catch::Contains("ETA 13888.9 h"));
+  CHECK_THAT(io::format_progress(p),
+             Catch::EndsWith("ETA 1.4e+04 h") || Catch::Contains("ETA 13888.9 h"));
   // the printer: silent before `first_after`, then every `interval`, and at the last step
   std::FILE* f = std::tmpfile();
   REQUIRE(f);

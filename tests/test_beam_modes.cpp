@@ -146,7 +146,7 @@ TEST_CASE("Modal: dense and Arnoldi eigensolvers agree", "[beam]") {
   const auto t = io::read_csv(path);
   std::remove(path.c_str());
   REQUIRE(t.header == std::vector<std::string>{"mode", "omega_rad_s", "frequency_hz",
-                                                "damping_ratio", "kind", "dominant"});
+                                               "damping_ratio", "kind", "dominant"});
   REQUIRE(t.rows.size() == 5);
   for (std::size_t k = 0; k < 5; ++k) {
     REQUIRE(t.text(k, "kind") == "elastic");

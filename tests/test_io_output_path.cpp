@@ -30,8 +30,8 @@ TEST_CASE("require_distinct_output refuses an input as an output", "[io]") {
       FAIL("no error");
     } catch (const parameter_error& e) {
       CHECK(e.parameter() == "--csv");
-      CHECK_THAT(e.what(), Catch::Contains("is the input file") &&
-                               Catch::Contains("refusing to overwrite"));
+      CHECK_THAT(e.what(),
+                 Catch::Contains("is the input file") && Catch::Contains("refusing to overwrite"));
     }
   }
   // other files, new files, an empty option: fine

@@ -81,8 +81,9 @@ TEST_CASE("VTK: PolyData with vertices, lines, point and cell data", "[io]") {
   d.vectors = {{"u", {vec3::Zero(), vec3(0, 0, 1), vec3(0, 0, 2), vec3(1e-12, -3, 1e9)}}};
   // 4 vertex cells, then the 2 lines
   d.cell_scalars = {{"id", {0, 1, 2, 3, 10, 11}}};
-  d.cell_vectors = {{"f", {vec3::Zero(), vec3::Zero(), vec3::Zero(), vec3::Zero(),
-                           vec3(1, 2, 3), vec3(4, 5, 6)}}};
+  d.cell_vectors = {
+      {"f",
+       {vec3::Zero(), vec3::Zero(), vec3::Zero(), vec3::Zero(), vec3(1, 2, 3), vec3(4, 5, 6)}}};
   REQUIRE(d.cell_count() == 6);
   const std::string path = "test_io_vtk.vtp";
   io::write_vtp(path, d);
@@ -109,8 +110,8 @@ TEST_CASE("VTK: PolyData with vertices, lines, point and cell data", "[io]") {
   // wrong lengths and indices are parameter errors naming the array
   auto bad = d;
   bad.cell_vectors[0].second.pop_back();
-  REQUIRE_THROWS_WITH(io::write_vtp(path, bad), Catch::Contains("polydata.cell_vectors") &&
-                                                    Catch::Contains("'f'"));
+  REQUIRE_THROWS_WITH(io::write_vtp(path, bad),
+                      Catch::Contains("polydata.cell_vectors") && Catch::Contains("'f'"));
   bad = d;
   bad.scalars[0].second.push_back(0);
   REQUIRE_THROWS_AS(io::write_vtp(path, bad), parameter_error);

@@ -132,17 +132,17 @@ int main(int argc, char** argv) {
   app.add_option("--csv", csv_path, "write the results as CSV to FILE");
   app.add_option("--vtk", vtk_dir, "write the deformed beam as VTK PolyData (.vtp, .pvd) to DIR");
   bool progress = false;
-  app.add_flag("--progress",
-               progress, "transient: a progress line on stderr every second (without it: every "
-                         "10 s once a run has lasted 10 s)");
+  app.add_flag("--progress", progress,
+               "transient: a progress line on stderr every second (without it: every "
+               "10 s once a run has lasted 10 s)");
   if (const auto rc = azimuth_examples::parse_command_line(app, argc, argv)) return *rc;
   try {
     io::require_distinct_output(csv_path, {case_path}, "--csv");
     io::require_distinct_output(vtk_dir, {case_path}, "--vtk");
     const auto c = io::read_beam_case(case_path);
     const auto beam = io::make_beam(c);
-    io::beam_progress_printer printer = progress ? io::beam_progress_printer(1.0, 0.0)
-                                                 : io::beam_progress_printer(10.0, 10.0);
+    io::beam_progress_printer printer =
+        progress ? io::beam_progress_printer(1.0, 0.0) : io::beam_progress_printer(10.0, 10.0);
     const auto r = io::run_beam_case(c, beam, std::ref(printer));
     print_summary(c, beam, r);
     if (!csv_path.empty()) io::write_beam_csv(c, beam, r, csv_path);

@@ -44,7 +44,7 @@ coefficients section_coefficients(const A& a, double alpha, double mach, double 
 /// its first or last Mach number and the thin airfoil's linear theory does not hold: a rotor
 /// solver checks its stations against it.
 struct mach_interval {
-  double min = 0;                                         ///< lowest Mach number [-]
+  double min = 0;                                        ///< lowest Mach number [-]
   double max = std::numeric_limits<double>::infinity();  ///< highest Mach number [-]
   /// True when `mach` lies in [min, max] (false for NaN).
   [[nodiscard]] constexpr bool contains(double mach) const noexcept {

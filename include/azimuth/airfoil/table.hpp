@@ -80,7 +80,7 @@ struct coefficient_grid {
 /// sections reach about 4.5), 0 <= CD <= 3 (a flat plate normal to the flow: 2; drag is never
 /// negative), |CM| <= 2 (a flat plate in reverse flow about the quarter chord: about 1).
 inline constexpr double max_abs_cl = 5.0;
-inline constexpr double max_cd = 3.0;  ///< see max_abs_cl; the lower bound of CD is 0
+inline constexpr double max_cd = 3.0;      ///< see max_abs_cl; the lower bound of CD is 0
 inline constexpr double max_abs_cm = 2.0;  ///< see max_abs_cl
 
 /// An angle axis read as degrees that spans no more than this [deg] (2 pi: the span of any axis in
@@ -159,9 +159,9 @@ struct table_data {
       char which;
       const char* member;
     };
-    for (const auto& [g, which, member] : {named{&cl, 'L', "table_data.cl.values"},
-                                           named{&cd, 'D', "table_data.cd.values"},
-                                           named{&cm, 'M', "table_data.cm.values"}})
+    for (const auto& [g, which, member] :
+         {named{&cl, 'L', "table_data.cl.values"}, named{&cd, 'D', "table_data.cd.values"},
+          named{&cm, 'M', "table_data.cm.values"}})
       for (std::size_t j = 0; j < g->n_mach(); ++j)
         for (std::size_t i = 0; i < g->n_alpha(); ++i)
           if (const auto why = detail::implausible_coefficient(which, (*g)(i, j)); !why.empty())

@@ -118,11 +118,10 @@ inline std::string format_progress(const beam_progress& p) {
   };
   const double per_step = p.step > 0 ? p.elapsed / static_cast<double>(p.step) : 0.0;
   char b[160];
-  std::snprintf(b, sizeof b, "step %ld / %ld (%.1f %%), t = %.6g s, %.3g ms per step, ETA ",
-                p.step, p.steps,
-                p.steps > 0 ? 100.0 * static_cast<double>(p.step) / static_cast<double>(p.steps)
-                            : 100.0,
-                p.time, 1e3 * per_step);
+  std::snprintf(
+      b, sizeof b, "step %ld / %ld (%.1f %%), t = %.6g s, %.3g ms per step, ETA ", p.step, p.steps,
+      p.steps > 0 ? 100.0 * static_cast<double>(p.step) / static_cast<double>(p.steps) : 100.0,
+      p.time, 1e3 * per_step);
   return b + seconds(per_step * static_cast<double>(p.steps - p.step));
 }
 
@@ -155,8 +154,7 @@ class beam_progress_printer {
 /// state, loads off at t = 0), calling `progress` (if set) after every step. A model error is a
 /// file_error at the key's line; a solve that fails is a divergence_error naming the case, the
 /// load factor or the step, and what to try.
-AZIMUTH_BEAM_DECL beam_case_result run_beam_case(const beam_case& c,
-                                                 const blade::hodges_beam& beam,
+AZIMUTH_BEAM_DECL beam_case_result run_beam_case(const beam_case& c, const blade::hodges_beam& beam,
                                                  const beam_progress_fn& progress);
 /// run_beam_case without progress reports.
 inline beam_case_result run_beam_case(const beam_case& c, const blade::hodges_beam& beam) {

@@ -398,7 +398,8 @@ class toml_table_reader {
   std::vector<double> numbers_of(const toml::node& n, const std::string& what,
                                  std::size_t size = 0) const {
     const toml::array* a = n.as_array();
-    if (!a) fail_at(n, what, "expected an array of numbers, found " + std::string(toml_type_name(n)));
+    if (!a)
+      fail_at(n, what, "expected an array of numbers, found " + std::string(toml_type_name(n)));
     if (size && a->size() != size)
       fail_at(n, what,
               "expected " + std::to_string(size) + " numbers, found " + std::to_string(a->size()));
@@ -419,8 +420,8 @@ class toml_table_reader {
     if (!n) return out;
     const toml::array* a = n->as_array();
     if (!a || !a->is_array_of_tables())
-      fail(key, "expected [[" + key_path(key) + "]] tables, found " +
-                    std::string(toml_type_name(*n)));
+      fail(key,
+           "expected [[" + key_path(key) + "]] tables, found " + std::string(toml_type_name(*n)));
     for (const auto& e : *a) out.push_back(e.as_table());
     return out;
   }

@@ -22,15 +22,13 @@ struct polydata {
   std::vector<vec3> points;                     ///< [m], the caller's frame
   std::vector<std::vector<std::size_t>> lines;  ///< polylines as point indices (2 or more)
   bool vertices = false;                        ///< one vertex cell per point
-  std::vector<std::pair<std::string, std::vector<double>>> scalars;  ///< name, one per point
-  std::vector<std::pair<std::string, std::vector<vec3>>> vectors;    ///< name, one per point
+  std::vector<std::pair<std::string, std::vector<double>>> scalars;       ///< name, one per point
+  std::vector<std::pair<std::string, std::vector<vec3>>> vectors;         ///< name, one per point
   std::vector<std::pair<std::string, std::vector<double>>> cell_scalars;  ///< one per cell
   std::vector<std::pair<std::string, std::vector<vec3>>> cell_vectors;    ///< one per cell
 
   /// Number of cells: the vertices (if any), then the polylines.
-  std::size_t cell_count() const noexcept {
-    return (vertices ? points.size() : 0) + lines.size();
-  }
+  std::size_t cell_count() const noexcept { return (vertices ? points.size() : 0) + lines.size(); }
   /// Joins consecutive points by straight line cells (point i to i + 1: one cell per segment, so
   /// that cell data are per segment, e.g. per beam element).
   void add_segments() {
@@ -73,11 +71,11 @@ void data_array(std::ostream& out, const std::string& name, const std::vector<T>
 inline void write_vtp(const std::string& path, const polydata& d) {
   const std::size_t n = d.points.size(), nc = d.cell_count();
   for (const auto& [name, v] : d.scalars)
-    require(v.size() == n, "polydata.scalars", "array '", name, "' needs one value per point (",
-            n, "), has ", v.size());
+    require(v.size() == n, "polydata.scalars", "array '", name, "' needs one value per point (", n,
+            "), has ", v.size());
   for (const auto& [name, v] : d.vectors)
-    require(v.size() == n, "polydata.vectors", "array '", name, "' needs one value per point (",
-            n, "), has ", v.size());
+    require(v.size() == n, "polydata.vectors", "array '", name, "' needs one value per point (", n,
+            "), has ", v.size());
   for (const auto& [name, v] : d.cell_scalars)
     require(v.size() == nc, "polydata.cell_scalars", "array '", name,
             "' needs one value per cell (", nc, "), has ", v.size());
@@ -113,10 +111,10 @@ inline void write_vtp(const std::string& path, const polydata& d) {
     for (std::size_t c = 0; c < count; ++c) out << (off += cell(c).size()) << '\n';
     out << "</DataArray>\n</" << tag << ">\n";
   };
-  if (d.vertices)
-    cells("Verts", n, [](std::size_t c) { return std::vector<std::size_t>{c}; });
+  if (d.vertices) cells("Verts", n, [](std::size_t c) { return std::vector<std::size_t>{c}; });
   if (!d.lines.empty())
-    cells("Lines", d.lines.size(), [&](std::size_t c) -> const auto& { return d.lines[c]; });
+    cells(
+        "Lines", d.lines.size(), [&](std::size_t c) -> const auto& { return d.lines[c]; });
   out << "</Piece>\n</PolyData>\n</VTKFile>\n";
   if (!out) throw file_error(path, 0, "write failed");
 }

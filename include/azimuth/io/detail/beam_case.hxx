@@ -77,7 +77,8 @@ inline blade::beam_section read_section(table_reader& t) {
   blade::mat6 mass = blade::mat6::Zero();
   if (t.has("mass")) {
     for (const char* k : {"mass_per_length", "inertia", "center_of_mass"})
-      if (t.has(k)) t.fail(k, "give either mass = 6x6 or mass_per_length / inertia / center_of_mass");
+      if (t.has(k))
+        t.fail(k, "give either mass = 6x6 or mass_per_length / inertia / center_of_mass");
     mass = matrix6(t, "mass");
   } else {
     const double m = t.checked("mass_per_length", t.number_or("mass_per_length", 0.0), false);
@@ -99,7 +100,8 @@ inline blade::beam_section read_section(table_reader& t) {
         t.fail(diag[k], "missing (the diagonal form needs all of EA, GA2, GA3, GJ, EI2, EI3)");
       v[k] = t.number(diag[k]);
       if (!(v[k] > 0))
-        t.fail(diag[k], "must be > 0, got " + azimuth::detail::fmt(v[k]) + " (a singular stiffness)");
+        t.fail(diag[k],
+               "must be > 0, got " + azimuth::detail::fmt(v[k]) + " (a singular stiffness)");
     }
     blade::beam_section s =
         blade::beam_section::diagonal(v[0], v[1], v[2], v[3], v[4], v[5], 0, vec3::Zero());
@@ -156,9 +158,8 @@ inline constexpr long max_transient_steps = 100000000;
 inline void parse(beam_case& c, const toml_document& doc) {
   record_lines(c, doc.root(), "");
   table_reader root(doc, &doc.root(), "");
-  root.expect({"title", "analysis", "segment", "section", "root", "tip", "load",
-               "distributed_load", "rotation", "gravity", "static", "modal", "transient",
-               "solver"});
+  root.expect({"title", "analysis", "segment", "section", "root", "tip", "load", "distributed_load",
+               "rotation", "gravity", "static", "modal", "transient", "solver"});
   c.title = root.string_or("title", "");
   if (!root.has("analysis")) doc.fail("analysis", 1, "missing (static | modal | transient)");
   const std::string kind = root.choice("analysis", {"static", "modal", "transient"});
@@ -318,7 +319,8 @@ inline void parse(beam_case& c, const toml_document& doc) {
     c.released = t.choice_or("initial", "rest", {"rest", "released"}) == "released";
     if (t.has("rho_inf")) {
       c.transient.rho_inf = t.number("rho_inf");
-      if (c.transient.rho_inf < 0 || c.transient.rho_inf > 1) t.fail("rho_inf", "must be in [0, 1]");
+      if (c.transient.rho_inf < 0 || c.transient.rho_inf > 1)
+        t.fail("rho_inf", "must be in [0, 1]");
     }
     c.output_every = static_cast<int>(t.integer_or("output_every", 1, 1, max_transient_steps));
   }
@@ -368,8 +370,7 @@ AZIMUTH_BEAM_DECL blade::hodges_beam make_beam(const beam_case& c) {
   }
 }
 
-AZIMUTH_BEAM_DECL beam_case_result run_beam_case(const beam_case& c,
-                                                 const blade::hodges_beam& beam,
+AZIMUTH_BEAM_DECL beam_case_result run_beam_case(const beam_case& c, const blade::hodges_beam& beam,
                                                  const beam_progress_fn& progress) {
   using kind = beam_case::analysis_kind;
   using azimuth::detail::fmt;
@@ -399,9 +400,9 @@ AZIMUTH_BEAM_DECL beam_case_result run_beam_case(const beam_case& c,
     // through [static] load_factors) for modal and "released", without them for "rest".
     const bool loaded = c.analysis == kind::modal || c.released;
     const bool needs_solve = loaded || c.params.omega.norm() > 0;
-    const std::string purpose =
-        c.analysis == kind::modal ? "the steady state of the modal analysis"
-                                  : "the steady state the transient starts from";
+    const std::string purpose = c.analysis == kind::modal
+                                    ? "the steady state of the modal analysis"
+                                    : "the steady state the transient starts from";
     if (needs_solve) {
       const std::vector<double> factors = loaded ? c.load_factors : std::vector<double>{0.0};
       for (double f : factors) {
@@ -484,8 +485,8 @@ AZIMUTH_BEAM_DECL void write_beam_csv(const beam_case& c, const blade::hodges_be
       }
     }
   } else if (c.analysis == kind::modal) {
-    csv_writer w(path, {"mode", "omega_rad_s", "frequency_hz", "damping_ratio", "kind",
-                        "dominant"});
+    csv_writer w(path,
+                 {"mode", "omega_rad_s", "frequency_hz", "damping_ratio", "kind", "dominant"});
     for (std::size_t k = 0; k < r.modes.size(); ++k)
       w.write_row({std::to_string(k + 1), field(r.modes[k].frequency),
                    field(r.modes[k].frequency / (2 * pi)), field(r.modes[k].damping_ratio),

@@ -297,8 +297,8 @@ AZIMUTH_BEAM_DECL void hodges_beam::validate_time_step(double dt, double t) cons
                   fmt(max_step_in_time_scales) +
                   " time scales, or a static analysis for the long-time limit");
   if (!(t + dt > t))
-    throw parameter_error("dt", "dt = " + fmt(dt) + " s no longer advances the time t = " +
-                                    fmt(t) + " s (below its round-off): take a larger dt");
+    throw parameter_error("dt", "dt = " + fmt(dt) + " s no longer advances the time t = " + fmt(t) +
+                                    " s (below its round-off): take a larger dt");
 }
 
 AZIMUTH_BEAM_DECL void hodges_beam::step_impl(state& s, workspace& ws, double dt, drive_ref drive,

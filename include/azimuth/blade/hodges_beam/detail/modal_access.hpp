@@ -81,9 +81,9 @@ struct beam_access {
     ws.jac_ = sys.pattern;  // the workspace's own matrix and LU are rebuilt on next use
     ws.analyzed_ = false;
     if (ep.mu.empty())
-      throw divergence_error(
-          "hodges_beam modes: the eigensolver found no eigenvalue (" + std::to_string(nd) +
-          " differential unknowns); try method = \"dense\" or more elements");
+      throw divergence_error("hodges_beam modes: the eigensolver found no eigenvalue (" +
+                             std::to_string(nd) +
+                             " differential unknowns); try method = \"dense\" or more elements");
     const double mu_max = std::abs(ep.mu.front());
     const double tol = 1e-6 * rate_ref;
     struct cand {
