@@ -15,10 +15,11 @@
 #include "azimuth/airfoil/airfoil.hpp"
 #include "azimuth/io/csv.hpp"
 #include "azimuth/wake/free_wake_vtk.hpp"
-#include "azimuth_examples/cli_exit.hpp"
 #include "azimuth_examples/data_dir.hpp"
 #include "azimuth_examples/harris_rotor.hpp"
 #include "azimuth_examples/hover.hpp"
+
+#include "azimuth_examples/cli_exit.hpp"  // exit status 2 on a command-line error
 
 using namespace azimuth;
 
