@@ -84,20 +84,33 @@ TEST_CASE("Beam: a section whose stiffnesses span beyond double precision is ref
 }
 
 TEST_CASE("Beam: Newton stops on the residual, not on a small increment", "[beam]") {
-  // A step tolerance so loose that the first (linear) increment passes it: before, Newton
-  // stopped there (the linear tip deflection P L^3 / 3 EI); the residual test makes it go on to
-  // the elastica (beam_benchmarks.md A, lambda = 2: tip deflection 0.49346, shortening 0.16064).
+  // A stalled iteration: every increment limited to a rotation change of 1e-12 per iterate, so
+  // that the first one is already below the step tolerance (1e-9). Before, Newton "converged"
+  // there, the elastica at lambda = 2 left undeflected; now the equations must hold: the solve
+  // fails with a divergence_error and the state keeps its last converged factor.
   auto c = io::read_beam_case(cases + "a_elastica.toml");
-  c.load_factors = {2.0};
-  c.newton.tolerance = 1e3;
   const auto beam = io::make_beam(c);
   auto s = beam.rest_state();
   auto ws = beam.make_workspace();
-  beam.solve_static(s, ws, 2.0, c.newton);
+  newton_settings ns;
+  ns.max_rotation_step = 1e-12;
+  ns.max_iterations = 5;
+  ns.max_bisections = 1;
+  REQUIRE_THROWS_AS(beam.solve_static(s, ws, 2.0, ns), divergence_error);
+  CHECK(s.load_factor == 0);
+  // with the normal step limit it converges to the elastica (beam_benchmarks.md A, lambda = 2:
+  // tip deflection 0.49346, shortening 0.16064)
+  beam.solve_static(s, ws, 2.0);
   const vec3 u = beam.displacement(s, beam.node_count() - 1);
   CHECK(u.z() == Approx(0.49346).epsilon(2e-3));
   CHECK(-u.x() == Approx(0.16064).epsilon(2e-3));
-  CHECK(ws.iterations() > 2);
+  // the residual test follows a loosened step tolerance (the elastic blade in a free wake uses
+  // 1e-5), and a converged loose solve is still near the solution
+  auto s2 = beam.rest_state();
+  newton_settings loose;
+  loose.tolerance = 1e-5;
+  beam.solve_static(s2, ws, 2.0, loose);
+  CHECK(beam.displacement(s2, beam.node_count() - 1).z() == Approx(u.z()).epsilon(1e-4));
 }
 
 TEST_CASE("Beam: transient and arc ranges are checked at the input with the real reason",

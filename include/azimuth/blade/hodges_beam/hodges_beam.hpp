@@ -95,8 +95,9 @@ static_assert(!beam_drive_source<detail_beam_probe::not_loads>);
 struct newton_settings {
   double tolerance = 1e-9;  ///< on the largest scaled increment (unknown / its reference scale)
   /// On the largest scaled residual (row / its reference scale: force, moment, length, velocity
-  /// of the model) at the iterate after the last increment: a solve has converged when both the
-  /// increment and the residual are below their tolerances.
+  /// of the model) at the iterate after the last increment: a solve has converged when the
+  /// increment is below `tolerance` and the residual below max(residual_tolerance,
+  /// 100 tolerance) (the residual test follows a loosened step tolerance).
   double residual_tolerance = 1e-6;
   int max_iterations = 50;
   double max_rotation_step = 1.0;  ///< largest rotation-parameter change of a node per iterate

@@ -62,6 +62,10 @@ bool hodges_beam::newton(vecx& x, workspace& ws, Eval&& eval, const newton_setti
     }
     return m;
   };
+  // The residual test follows a step tolerance loosened by the caller (a fixed point on external
+  // loads that are not in the Jacobian, e.g. the elastic blade in a free wake at 1e-5: there the
+  // residual after an update is of the order of the update, up to twice it).
+  const double residual_tol = std::max(st.residual_tolerance, 100 * st.tolerance);
   bool step_small = false;  // the last increment was below the step tolerance
   for (int it = 0; fresh_count < st.max_iterations && it < 3 * st.max_iterations; ++it) {
     ws.iterations_ = it + 1;
@@ -72,7 +76,7 @@ bool hodges_beam::newton(vecx& x, workspace& ws, Eval&& eval, const newton_setti
       // others) rather than from a solution.
       eval(x, ws.r_, nullptr);
       res = scaled_residual();
-      if (res <= st.residual_tolerance) return true;
+      if (res <= residual_tol) return true;
       if (!std::isfinite(res)) return false;
       if (!have_lu) eval(x, ws.r_, ws.jac_.valuePtr());
     } else {
@@ -150,7 +154,7 @@ bool hodges_beam::newton(vecx& x, workspace& ws, Eval&& eval, const newton_setti
   if (step_small) {  // the last iterate's increment was small: do the equations hold there?
     eval(x, ws.r_, nullptr);
     res = scaled_residual();
-    return res <= st.residual_tolerance;
+    return res <= residual_tol;
   }
   return false;
 }
