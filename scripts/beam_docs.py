@@ -25,10 +25,18 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CASES = os.path.join(ROOT, "examples", "beam", "cases")
 
 
+def number(x):
+    """A CSV field as a float, or the text itself (the modal CSV's kind and dominant columns)."""
+    try:
+        return float(x)
+    except ValueError:
+        return x
+
+
 def read(path):
     with open(path) as f:
         rows = list(csv.reader(line for line in f if not line.startswith("#")))
-    return [dict(zip(rows[0], [float(x) for x in r])) for r in rows[1:] if r]
+    return [dict(zip(rows[0], [number(x) for x in r])) for r in rows[1:] if r]
 
 
 def run(beam, case, csv_path):
