@@ -63,7 +63,9 @@ endif()
 # case trims thrust and hub moments). The hingeless rotor: test_elastic_blade (the elastic blade
 # in the rotor) and the beam tests with a clamped root. Together about 150 s of compile time and
 # 55 s of run time there.
-set(azimuth_sanitizer_skip test_harris_validation test_harris_regression
+# The case layer's composing snippet (test_composing_case: the six stacks of the runner again):
+# test_rotor_cases and test_restart run the runner under the sanitizers.
+set(azimuth_sanitizer_skip test_harris_validation test_harris_regression test_composing_case
                            test_flapping_closed_form test_flapping_harmonic_balance test_full_trim
                            test_hingeless_rotor)
 include(CheckCXXCompilerFlag)
@@ -135,4 +137,11 @@ if(AZIMUTH_PYTHON3)
   add_test(NAME test_gather_rotor_runs
            COMMAND ${AZIMUTH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_gather_rotor_runs.py
                    ${PROJECT_SOURCE_DIR}/scripts/gather_rotor_runs.py)
+endif()
+
+# docs/composing.md's code is what tests/test_composing*.cpp compile and run
+if(AZIMUTH_PYTHON3)
+  add_test(NAME composing_doc_in_sync
+           COMMAND ${AZIMUTH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_composing_doc.py
+                   ${PROJECT_SOURCE_DIR}/docs/composing.md ${CMAKE_CURRENT_SOURCE_DIR})
 endif()

@@ -21,6 +21,8 @@
 #include "azimuth/case/rotor_view.hpp"
 #include "azimuth/io/vtk.hpp"
 #include "azimuth/solver/observers.hpp"
+#include "azimuth/io/output_path.hpp"
+#include "azimuth_examples/cli_exit.hpp"
 #include "azimuth_examples/data_dir.hpp"
 #include "azimuth_examples/harris_rotor.hpp"
 
@@ -389,7 +391,7 @@ int main(int argc, char** argv) {
   fw->add_option("--vtk-every", o.vtk_every, "VTK output every N steps (with --vtk)")
       ->check(CLI::Range(0, 1000000))
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = azimuth_examples::parse_command_line(app, argc, argv)) return *rc;
 
   try {
     if (o.wake == "vpm") {
@@ -399,6 +401,9 @@ int main(int argc, char** argv) {
                                                          std::to_string(o.deg_per_step));
       if (!o.vtk.empty() && o.vtk_every == 0) o.vtk_every = static_cast<int>(std::round(n));
     }
+    for (const auto& [out, option] : {std::pair{o.csv, "--csv"}, std::pair{o.history, "--history"}})
+      io::require_distinct_output(out, {o.data + "/harris_conditions.csv", o.data + "/23573.cld"},
+                                  option);
     const auto all = harris::read_conditions(o.data + "/harris_conditions.csv");
     const auto cases = select(all, o);
     const airfoil::table foil(airfoil::read_cld(o.data + "/23573.cld"));
@@ -451,7 +456,7 @@ int main(int argc, char** argv) {
         std::all_of(results.begin(), results.end(), [](const auto& r) { return r.run.converged; });
     return all_converged ? 0 : 3;
   } catch (const CLI::Error& e) {
-    return app.exit(e);
+    return azimuth_examples::cli_exit(app, e);
   } catch (const azimuth::error& e) {
     std::fprintf(stderr, "harris: error: %s\n", e.what());
     return 1;

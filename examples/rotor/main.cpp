@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include <filesystem>
-
 #include "azimuth/case/run.hpp"
 #include "azimuth/io/csv.hpp"
+#include "azimuth/io/output_path.hpp"
 #include "azimuth/io/rotor_case_reader.hpp"
+#include "azimuth_examples/cli_exit.hpp"
 #include "azimuth_examples/data_dir.hpp"
 
 using namespace azimuth;
@@ -61,22 +61,6 @@ std::vector<std::string> csv_row(const trim_revolution& r) {
           io::field(s.hub_moment.y(), 8),
           io::field(s.hub_moment.z(), 8),
           r.converged ? "1" : "0"};
-}
-
-// Refuses an output file that is one of the inputs (`rotor CASE.toml --csv CASE.toml` would
-// overwrite the case): file_error naming the option.
-void require_output_not_input(const std::string& output, const std::string& option,
-                              const std::vector<std::string>& inputs) {
-  if (output.empty()) return;
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  for (const auto& in : inputs) {
-    if (in.empty()) continue;
-    const bool same = fs::exists(output, ec) && fs::exists(in, ec) && fs::equivalent(output, in, ec);
-    if (same || fs::weakly_canonical(output, ec) == fs::weakly_canonical(in, ec))
-      throw parameter_error(option, "'" + output + "' is an input of this run (" + in +
-                                        "): writing it would overwrite it");
-  }
 }
 
 // --progress: one line per revolution on stderr with the step, time per step and an ETA bound
@@ -143,15 +127,15 @@ int main(int argc, char** argv) {
   app.add_option("--data", data,
                  "directory searched for relative file names after the case file's own")
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = azimuth_examples::parse_command_line(app, argc, argv)) return *rc;
 
   try {
     io::rotor_case_options opt;
     opt.overrides = sets;
     if (!data.empty()) opt.data_dirs.emplace_back(data);
     const rotor_case c = io::read_rotor_case(case_file, opt);
-    require_output_not_input(csv, "--csv", {case_file, restart_from});
-    require_output_not_input(restart_to, "--restart", {case_file, csv});
+    io::require_distinct_output(csv, {case_file, restart_from}, "--csv");
+    io::require_distinct_output(restart_to, {case_file, csv}, "--restart");
 
     for (const auto& n : c.notes) std::fprintf(stderr, "rotor: note: %s\n", n.c_str());
     const int spr = c.settings.steps_per_revolution;

@@ -221,11 +221,47 @@ inline void rotor_case::validate() const {
   control.validate();
   flight.validate();
   settings.validate();
+  // every station within its airfoil's Mach range on the advancing side (Omega r plus the
+  // in-plane free stream): beyond it a table clamps to its last Mach number, the thin airfoil's
+  // linear theory does not hold
+  const double v_inplane = flight.speed * std::cos(flight.shaft_tilt);
+  const auto stations = pf.make_stations();
+  for (std::size_t i = 0; i < stations.size(); ++i) {
+    const double r = stations[i].r;
+    const double mach = (control.omega * r + v_inplane) / flight.speed_of_sound;
+    const auto range = airfoil::section_mach_range(airfoil, r);
+    require(mach <= range.max, "controls.omega", "station ", i + 1, " (r = ", r,
+            " m) reaches Mach ", mach, " on the advancing side (Omega r + V = ",
+            control.omega * r + v_inplane, " m/s at a speed of sound of ", flight.speed_of_sound,
+            " m/s), beyond its airfoil's Mach range [", range.min, ", ", range.max,
+            "]: is omega in rad/s (not rpm), the speed of sound in m/s?");
+  }
   if (info(wake.kind).frozen)
     wake.frozen.validate();
   else
     wake.particles.validate();
   trim.validate();
+  if (trim.target == trim_target::thrust_and_hub_moments) {
+    // the mean hub moments come from the flapping through the hinge offset and the spring
+    // ((N_b / 2)(e S_beta Omega^2 + k_beta) per radian of tilt): without either, the cyclic
+    // cannot move them
+    double offset = 0, spring = 0;
+    bool flap_free = false;
+    if (const auto* r = blade.rigid()) {
+      offset = r->hub.flap_hinge_offset;
+      spring = r->flap.spring;
+      flap_free = !r->flap.locked;
+    } else {
+      const auto& b = *blade.beam();
+      offset = b.root_offset;
+      spring = b.flap.spring;
+      flap_free = b.root == blade::blade_root::hinged && !b.flap.locked;
+    }
+    require(!flap_free || offset > 0 || spring > 0, "trim.target",
+            "'thrust_and_hub_moments': a rotor with a free flap hinge at the axis (no hinge offset, "
+            "no flap spring) has no hub-moment authority: its mean hub moments do not depend on "
+            "the cyclic; trim to flapping instead (thrust_and_flapping)");
+  }
   require(method == trim_method::newton || trim.target == trim_target::none ||
               trim.target == trim_target::thrust,
           "trim.method", "'march' trims the thrust only, not '", to_string(trim.target), "'");

@@ -448,7 +448,10 @@ inline rotor_case read_rotor_case(const std::filesystem::path& file,
   op.expect({"omega", "rpm", "density", "speed_of_sound", "advance_ratio", "speed",
              "shaft_tilt_deg", "gravity", "density_ramp_revs"});
   const auto omega = op.optional_number("omega"), rpm = op.optional_number("rpm");
-  if (omega && rpm) op.fail("rpm", "give omega or rpm, not both");
+  if (omega && rpm)  // name the one an override added, if any
+    op.fail(doc.override_of("operating.omega") ? "omega" : "rpm",
+            "give omega or rpm, not both (remove the other from the command line: --set "
+            "operating.rpm= or --set operating.omega=)");
   if (!omega && !rpm) op.fail("omega", "missing (required; or give rpm)");
   c.control.omega =
       omega ? op.checked("omega", *omega, true) : op.checked("rpm", *rpm, true) * 2 * pi / 60;
@@ -463,7 +466,9 @@ inline rotor_case read_rotor_case(const std::filesystem::path& file,
   const bool gravity = f.gravity > 0;
   std::visit([&](auto& p) { p.gravity = gravity; }, c.blade.params);
   const auto mu = op.optional_number("advance_ratio"), speed = op.optional_number("speed");
-  if (mu && speed) op.fail("speed", "give advance_ratio or speed, not both");
+  if (mu && speed)
+    op.fail(doc.override_of("operating.advance_ratio") ? "advance_ratio" : "speed",
+            "give advance_ratio or speed, not both (--set operating.speed= removes speed)");
   if (mu)
     f.speed = op.checked("advance_ratio", *mu, false) * c.control.omega * pf.radius /
               std::cos(f.shaft_tilt);
@@ -506,7 +511,9 @@ inline rotor_case read_rotor_case(const std::filesystem::path& file,
   t.ct_over_sigma = trim.optional_number("ct_over_sigma");
   t.ct = trim.optional_number("ct");
   if (t.target != trim_target::none) {
-    if (t.ct_over_sigma && t.ct) trim.fail("ct", "give ct_over_sigma or ct, not both");
+    if (t.ct_over_sigma && t.ct)
+      trim.fail(doc.override_of("trim.ct_over_sigma") ? "ct_over_sigma" : "ct",
+                "give ct_over_sigma or ct, not both (--set trim.ct= removes ct)");
     if (!t.ct_over_sigma && !t.ct)
       trim.fail("ct_over_sigma", "missing: target '" + std::string(to_string(t.target)) +
                                      "' needs ct_over_sigma or ct");
@@ -571,7 +578,7 @@ inline rotor_case read_rotor_case(const std::filesystem::path& file,
     if (wk.choice_or("evaluator", "tree", {"tree", "direct"}) == "direct")
       c.wake.evaluator.crossover = vpm::tree_evaluator::never_tree;
     auto& cp = c.settings.coupling;
-    cp.iterations = static_cast<int>(wk.integer_or("coupling_iterations", cp.iterations, 1, 10000));
+    cp.iterations = static_cast<int>(wk.integer_or("coupling_iterations", cp.iterations, 2, 10000));
     cp.tolerance =
         wk.checked("coupling_tolerance", wk.number_or("coupling_tolerance", cp.tolerance), true);
     cp.relaxation = wk.number_or("coupling_relaxation", cp.relaxation);

@@ -164,8 +164,10 @@ class toml_document {
 
   /// Applies an override "KEY=VALUE": KEY is a dotted key (tables are created as needed), VALUE
   /// a TOML value (`9`, `0.12`, `true`, `"drees"`, `[[0.2, 0.1], [1.0, 0.08]]`); a bare word that
-  /// is not TOML (`drees`, as left by a shell that ate the quotes) is taken as a string. Throws
-  /// parameter_error("--set KEY=VALUE", why) when malformed or when KEY crosses a non-table.
+  /// is not TOML (`drees`, as left by a shell that ate the quotes) is taken as a string. An empty
+  /// VALUE ("KEY=") removes the key (so that `--set operating.rpm= --set operating.omega=40`
+  /// works on a case that gives rpm). Throws parameter_error("--set KEY=VALUE", why) when
+  /// malformed or when KEY crosses a non-table.
   void set(std::string_view assignment) {
     const std::string text(assignment);
     const std::string name = "--set " + text;
@@ -190,7 +192,18 @@ class toml_document {
                               "the key must be dotted bare keys (letters, digits, _ and -), "
                               "e.g. operating.advance_ratio; got '" +
                                   key + "'");
-    if (value.empty()) throw parameter_error(name, "no value after '='");
+    if (value.empty()) {  // unset
+      toml::table* t = &root_;
+      for (std::size_t i = 0; t && i + 1 < parts.size(); ++i) {
+        toml::node* n = t->get(parts[i]);
+        t = n ? n->as_table() : nullptr;
+      }
+      if (!t || !t->get(parts.back()))
+        throw parameter_error(name, "'" + key + "' is not in the case: nothing to unset");
+      t->erase(parts.back());
+      overrides_[key] = text;
+      return;
+    }
     toml::table parsed;
     if (detail::bad_table_header_line("v = " + value) != 0)
       throw parameter_error(name, "the value is not a TOML value (a table header inside it)");
@@ -207,9 +220,10 @@ class toml_document {
     for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
       so_far += (i ? "." : "") + parts[i];
       toml::node* n = t->get(parts[i]);
-      if (!n) {
+      if (!n) {  // a table the file lacks: created by this override (errors in it name it)
         t->insert_or_assign(parts[i], toml::table{});
         n = t->get(parts[i]);
+        overrides_.emplace(so_far, text);
       }
       if (!n->is_table())
         throw parameter_error(

@@ -261,9 +261,16 @@ class rotor_solver {
         const double shown = info.angle ? rad_to_deg(v[i]) : v[i];
         const double limit = info.angle ? rad_to_deg(info.limit) : info.limit;
         const char* unit = info.angle ? " deg" : " R";
-        std::string hint = "unstable settings (time step, coupling), or loads the blade cannot carry";
+        std::string hint =
+            "too long a time step, loads the blade cannot carry (a collective, chord or air "
+            "density out of range), or inputs in the wrong unit";
         if constexpr (requires { std::string_view(Blade::divergence_hint); })
           hint = std::string(Blade::divergence_hint) + "; " + hint;
+        if (coupling_.unconverged > 0)
+          hint += "; the circulation solve did not converge in " +
+                  std::to_string(coupling_.unconverged) + " of " +
+                  std::to_string(coupling_.evaluations) +
+                  " evaluations (coupling_iterations, coupling_tolerance)";
         throw divergence_error(
             "rotor_solver: blade " + std::to_string(k + 1) + " " + info.name + " = " +
             azimuth::detail::fmt(shown) + unit + " is beyond the limit of +-" +

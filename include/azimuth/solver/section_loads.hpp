@@ -37,7 +37,10 @@ struct coupling_settings {
 
   /// Throws parameter_error naming `<prefix>.<member>`.
   void validate(const std::string& prefix = "coupling_settings") const {
-    require(iterations >= 1, prefix + ".iterations", "must be >= 1, got ", iterations);
+    require(iterations >= 2 && iterations <= 100000, prefix + ".iterations",
+            "must be in [2, 100000] (one evaluation and at least one correction of the "
+            "circulation), got ",
+            iterations);
     require_positive(tolerance, prefix + ".tolerance");
     require(relaxation > 0 && relaxation <= 1, prefix + ".relaxation", "must be in (0, 1], got ",
             relaxation);

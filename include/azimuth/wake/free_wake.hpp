@@ -50,7 +50,9 @@ struct vortex_particles_params {
   /// Core size over local particle spacing: sigma = overlap max(h_stream, h_span), with
   /// h_stream the trailing edge's travel over one sub-step and h_span the strip width.
   double overlap = 2.0;
-  /// Particles shed per edge node and step (sub-rows of the swept trailing-edge sheet).
+  /// Particles shed per edge node and step (sub-rows of the swept trailing-edge sheet). 1 here
+  /// (the simplest sheet); case files and the Harris driver shed 2, the converged setting of
+  /// docs/free_wake.md (rotor_cases.md, [wake]).
   int particles_per_step = 1;
   /// Core of the bound vortices and of the trailing legs from the quarter chord to the trailing
   /// edge, as a fraction of the local strip width (the lifting-line filaments stations see).
@@ -65,7 +67,9 @@ struct vortex_particles_params {
   /// The freestream member is set from the rotor snapshot; the strength guard of the field
   /// integrator is replaced by max_strength_growth below.
   vpm::field_dynamics_params dynamics = default_dynamics();
-  /// Particles farther than this from the hub centre are removed after each step [m]; 0: never.
+  /// Particles farther than this from the hub centre are removed after each step [m]; 0: never
+  /// (case files remove at 3 R by default, to bound a long run's cost); otherwise at least
+  /// min_removal_radii R (checked by initialize).
   double removal_distance = 0;
   /// The wake (shedding and induced velocity) starts at this step (the seed's smooth start:
   /// 150); before it, the blades see no induced velocity.
@@ -99,7 +103,11 @@ struct vortex_particles_params {
     require(particles_per_step >= 1 && particles_per_step <= 64,
             "vortex_particles_params.particles_per_step", "must be in [1, 64], got ",
             particles_per_step);
-    require_positive(filament_core, "vortex_particles_params.filament_core");
+    require(std::isfinite(filament_core) && filament_core >= 1e-3 && filament_core <= 1,
+            "vortex_particles_params.filament_core",
+            "must be in [0.001, 1] (a fraction of the strip width; 0.05 is usual: smaller cores "
+            "make the blades' own filaments singular at the stations), got ",
+            filament_core);
     require_non_negative(removal_distance, "vortex_particles_params.removal_distance");
     require(start_step >= 0, "vortex_particles_params.start_step", "must be >= 0");
     require_non_negative(inboard_cutoff_radius, "vortex_particles_params.inboard_cutoff_radius");
