@@ -150,6 +150,19 @@ if(AZIMUTH_BUILD_TESTS)
                      -DFILE=${CMAKE_CURRENT_BINARY_DIR}/beam_own_output.toml
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exit_status.cmake)
   endif()
+  if(TARGET rotor)
+    # the rotor driver too: --csv or --restart naming the case file is refused, the case intact
+    configure_file(${CMAKE_CURRENT_SOURCE_DIR}/rotor/cases/harris_collective4.toml
+                   ${CMAKE_CURRENT_BINARY_DIR}/rotor_own_output.toml COPYONLY)
+    foreach(option IN ITEMS --csv --restart)
+      add_test(NAME example_rotor_output_is_input${option}
+               COMMAND ${CMAKE_COMMAND}
+                       "-DCOMMAND=$<TARGET_FILE:rotor>;${CMAKE_CURRENT_BINARY_DIR}/rotor_own_output.toml;--data;${PROJECT_SOURCE_DIR}/data;${option};${CMAKE_CURRENT_BINARY_DIR}/./rotor_own_output.toml"
+                       -DSTATUS=1 -DEXPECT=refusing\ to\ overwrite
+                       -DFILE=${CMAKE_CURRENT_BINARY_DIR}/rotor_own_output.toml
+                       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exit_status.cmake)
+    endforeach()
+  endif()
   # Command-line errors exit with status 2 (azimuth_examples/cli_exit.hpp), --help with 0.
   set(azimuth_cli_checks)
   if(TARGET beam)
@@ -166,6 +179,15 @@ if(AZIMUTH_BUILD_TESTS)
   if(TARGET hover)
     list(APPEND azimuth_cli_checks "hover|--deg-per-step|7" "hover|--no-such-option")
   endif()
+  if(TARGET harris)
+    list(APPEND azimuth_cli_checks "harris|--wake|nonsense" "harris|--case|collective:1.5"
+         "harris|--case|collective:1abc" "harris|--deg-per-step|nan|--wake|vpm"
+         "harris|--beam-stiffness-scale|0" "harris|--revs|0")
+  endif()
+  if(TARGET rotor)
+    list(APPEND azimuth_cli_checks "rotor" "rotor|--no-such-option"
+         "rotor|${CMAKE_CURRENT_SOURCE_DIR}/rotor/cases/harris_collective4.toml|extra")
+  endif()
   set(azimuth_cli_index 0)
   foreach(check IN LISTS azimuth_cli_checks)
     string(REPLACE "|" ";" args "${check}")
@@ -175,7 +197,7 @@ if(AZIMUTH_BUILD_TESTS)
              COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:${driver}>;${args}" -DSTATUS=2
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exit_status.cmake)
   endforeach()
-  foreach(driver IN ITEMS beam wing vortex_ring hover)
+  foreach(driver IN ITEMS beam wing vortex_ring hover harris rotor)
     if(TARGET ${driver})
       add_test(NAME example_${driver}_help
                COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:${driver}>;--help" -DSTATUS=0

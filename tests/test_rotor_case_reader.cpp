@@ -458,3 +458,175 @@ TEST_CASE("a locked (hingeless) rotor needs no [mass] table", "[case]") {
   const auto e = read_error("free.toml", f);
   CHECK(contains(e.what, "mass: missing table [mass] (required)"));
 }
+
+// --- issue 18: silent wrong answers and errors that named the wrong thing -----------------------
+
+TEST_CASE("a free wake that removes its particles inside the disc is refused", "[case][checks]") {
+  for (const char* r : {"0.5", "1e-9", "1.4"}) {
+    INFO("removal_radii = " << r);
+    const auto e = read_error("removal.toml", edit("model = \"pitt_peters\"\ntip_loss = true\n"
+                                                   "relaxation_revs = 0.3",
+                                                   std::string("model = \"vpm\"\nremoval_radii = ") + r));
+    CHECK(e.file_error);
+    CHECK(contains(e.what, "removal.toml:"));
+    CHECK(contains(e.what, "wake.removal_radii: particles removed within"));
+    CHECK(contains(e.what, "give at least 1.5 R"));
+  }
+  // 0 (never) and the bound itself are fine
+  for (const char* r : {"0", "1.5"}) {
+    const auto p = write("removal_ok.toml",
+                         edit("model = \"pitt_peters\"\ntip_loss = true\nrelaxation_revs = 0.3",
+                              std::string("model = \"vpm\"\nremoval_radii = ") + r));
+    CHECK_NOTHROW(io::read_rotor_case(p));
+  }
+}
+
+TEST_CASE("a station beyond its airfoil's Mach range is refused, naming it", "[case][checks]") {
+  // omega = 600 rad/s meant as rpm: Mach 3.6 at the tip
+  auto e = read_error("mach.toml", edit("rpm = 600", "omega = 600"));
+  CHECK(e.file_error);
+  CHECK(contains(e.what, "mach.toml:24: operating.omega: station"));
+  CHECK(contains(e.what, "reaches Mach"));
+  CHECK(contains(e.what, "beyond its airfoil's Mach range [0, 1]"));
+  CHECK(contains(e.what, "is omega in rad/s (not rpm)"));
+  // a speed of sound of 34 m/s
+  e = read_error("mach2.toml", edit("speed_of_sound = 330.0", "speed_of_sound = 34"));
+  CHECK(contains(e.what, "reaches Mach"));
+  // an overflowing radius or rpm is caught at the input, not as a non-finite thrust later
+  e = read_error("mach3.toml", edit("radius = 2.0", "radius = 1e300"));
+  CHECK((contains(e.what, "reaches Mach") || contains(e.what, "rotor.radius")));
+  CHECK_FALSE(contains(e.what, "rotor_snapshot"));
+  e = read_error("mach4.toml", edit("rpm = 600", "rpm = 1e300"));
+  CHECK(contains(e.what, "operating.rpm"));
+  CHECK_FALSE(contains(e.what, "rotor_snapshot"));
+  e = read_error("mach5.toml", edit("advance_ratio = 0.1", "advance_ratio = 1e300"));
+  CHECK(contains(e.what, "operating."));
+  CHECK_FALSE(contains(e.what, "rotor_snapshot"));
+}
+
+TEST_CASE("each control angle is checked at its own key", "[case][checks]") {
+  const auto e = read_error("cyclic.toml", edit("cyclic_sin_deg = -1.0", "cyclic_sin_deg = 95"));
+  CHECK(contains(e.what, "cyclic.toml:33: controls.cyclic_sin_deg: must be within +-90 deg"));
+  CHECK_FALSE(contains(e.what, "collective"));
+  CHECK_FALSE(contains(e.what, "radians expected"));
+  const auto p = read_error("precone.toml", edit("precone_deg = 2.5", "precone_deg = 1e300"));
+  CHECK(contains(p.what, "hub.precone_deg: must be within +-90 deg"));
+}
+
+TEST_CASE("absurd inputs are caught at the input, naming the key", "[case][checks]") {
+  // a chord of 350 m on a 2 m rotor: blades that would overlap
+  auto e = read_error("chord.toml", edit("chord = [[0.2, 0.12], [2.0, 0.08]]", "chord = 350.0"));
+  CHECK(contains(e.what, "rotor.chord"));
+  CHECK(contains(e.what, "solidity"));
+  // a flap inertia of 1e-9 kg m^2 with a real first moment
+  e = read_error("inertia.toml", edit("mass_start = 0.2", "mass_start = 0.2\nflap_first_moment = "
+                                                          "2.0\nflap_inertia = 1e-9"));
+  INFO(e.what);
+  CHECK(contains(e.what, "mass.flap_inertia"));
+  CHECK(contains(e.what, "check their units"));
+  // a filament core of 1e-9 strip widths, a single circulation iteration
+  const std::string vpm = "model = \"vpm\"";
+  const std::string frozen = "model = \"pitt_peters\"\ntip_loss = true\nrelaxation_revs = 0.3";
+  e = read_error("core.toml", edit(frozen, vpm + "\nfilament_core = 1e-9"));
+  CHECK(contains(e.what, "wake.filament_core: must be in [0.001, 1]"));
+  e = read_error("coupling.toml", edit(frozen, vpm + "\ncoupling_iterations = 1"));
+  CHECK(contains(e.what, "wake.coupling_iterations"));
+  // a root cut-out inboard of the lag hinge
+  e = read_error("cutout.toml", edit("root_cutout = 0.2", "root_cutout = 0.0"));
+  CHECK(contains(e.what, "rotor.root_cutout"));
+  CHECK(contains(e.what, "outboard of the lag hinge"));
+}
+
+TEST_CASE("--set errors name the --set argument; an empty value unsets a key", "[case][set]") {
+  io::rotor_case_options opt;
+  // a table the file lacks, created by the override: its missing key names the override
+  std::string s = base;
+  s.erase(s.find("[trim]"), s.find("[wake]") - s.find("[trim]"));
+  opt.overrides = {"trim.target=thrust"};
+  auto e = read_error("set1.toml", s, opt);
+  CHECK(e.parameter_error);
+  CHECK(contains(e.what, "--set trim.target=thrust"));
+  CHECK(contains(e.what, "trim.ct_over_sigma: missing"));
+  // an unknown table from the command line
+  opt.overrides = {"rotr.blades=2"};
+  e = read_error("set2.toml", base, opt);
+  CHECK(e.parameter_error);
+  CHECK(contains(e.what, "--set rotr.blades=2"));
+  // omega on an rpm case: the override is named, and unsetting rpm makes it work
+  opt.overrides = {"operating.omega=40"};
+  e = read_error("set3.toml", base, opt);
+  CHECK(contains(e.what, "--set operating.omega=40"));
+  CHECK(contains(e.what, "give omega or rpm, not both"));
+  opt.overrides = {"operating.rpm=", "operating.omega=40"};
+  const auto c = io::read_rotor_case(write("set4.toml", base), opt);
+  CHECK(c.control.omega == 40.0);
+  // unsetting a key that is not there
+  opt.overrides = {"operating.nothing="};
+  e = read_error("set5.toml", base, opt);
+  CHECK(contains(e.what, "--set operating.nothing="));
+  CHECK(contains(e.what, "nothing to unset"));
+}
+
+TEST_CASE("a hub-moment trim of a rotor without hub-moment authority is refused", "[case][checks]") {
+  // flap hinge at the axis, no spring: the mean hub moments do not depend on the cyclic
+  std::string s = edit("flap_hinge_offset = 0.05\nlag_hinge_offset = 0.08", "");
+  s = std::string(s).replace(s.find("flap_spring = 120.0\n"), 20, "");
+  s = s.replace(s.find("target = \"thrust_and_flapping\""), 30, "target = \"thrust_and_hub_moments\"");
+  const auto e = read_error("authority.toml", s);
+  INFO(e.what);
+  CHECK(contains(e.what, "trim.target: 'thrust_and_hub_moments': a rotor with a free flap hinge "
+                         "at the axis"));
+  // a flap spring gives it authority
+  std::string t = edit("flap_hinge_offset = 0.05\nlag_hinge_offset = 0.08", "");
+  t = t.replace(t.find("target = \"thrust_and_flapping\""), 30, "target = \"thrust_and_hub_moments\"");
+  CHECK_NOTHROW(io::read_rotor_case(write("authority_ok.toml", t)));
+}
+
+TEST_CASE("a beam blade from a case file: section tables, hinges at the hub", "[case][beam]") {
+  const std::string beam_keys = R"([blade]
+model = "beam"
+elements = 6
+root = "hinged"
+[blade.section]
+EA = 5e6
+GA2 = 5e6
+GA3 = [[0.2, 5e6], [2.0, 4e6]]
+GJ = 20.0
+EI2 = [[0.2, 60.0], [2.0, 30.0]]
+EI3 = 300.0
+mass_per_length = [[0.05, 1.6], [2.0, 1.2]]
+inertia = [[0.05, 1e-3, 1e-5, 1e-3], [2.0, 8e-4, 1e-5, 8e-4]]
+)";
+  std::string s = edit("lag_hinge_offset = 0.08", "lag_hinge_offset = 0.05");
+  s.erase(s.find("[mass]"), s.find("[operating]") - s.find("[mass]"));
+  s += beam_keys;
+  const auto c = io::read_rotor_case(write("beam.toml", s));
+  REQUIRE(c.blade.kind() == blade_kind::beam);
+  const auto& b = *c.blade.beam();
+  CHECK(b.elements == 6);
+  CHECK(b.root == blade::blade_root::hinged);
+  CHECK(b.root_offset == 0.05);
+  CHECK(b.section.ei2(1.1) == Approx(45.0));  // linear in r
+  CHECK(b.section.ga3(2.0) == 4e6);
+  CHECK(b.section.inertia[1](1.0) == 1e-5);
+  CHECK(b.section.mass_per_length(0.05) == 1.6);
+  CHECK(b.flap.spring == 120.0);  // [hub] acts at the beam's hinges
+  CHECK(b.lag.locked);
+  CHECK(b.flap.preset == Approx(deg_to_rad(2.5)));
+  CHECK(b.omega == Approx(600 * 2 * pi / 60));
+  // a [mass] table next to a beam blade names the key to use
+  const auto e = read_error("beam_mass.toml",
+                            edit("lag_hinge_offset = 0.08", "lag_hinge_offset = 0.05") + beam_keys);
+  CHECK(contains(e.what, "mass.mass_per_length: a beam blade's mass is blade.section."
+                         "mass_per_length"));
+  // so does a lag hinge apart from the flap hinge
+  std::string d = base;
+  d.erase(d.find("[mass]"), d.find("[operating]") - d.find("[mass]"));
+  const auto h = read_error("beam_hinge.toml", d + beam_keys);
+  CHECK(contains(h.what, "hub.lag_hinge_offset: a beam blade's flap and lag hinges coincide"));
+  // a missing section key
+  std::string m = beam_keys;
+  m.erase(m.find("GJ = 20.0\n"), 10);
+  const auto g = read_error("beam_gj.toml", s.substr(0, s.size() - beam_keys.size()) + m);
+  CHECK(contains(g.what, "blade.section.GJ: missing"));
+}

@@ -152,6 +152,8 @@ TEST_CASE("the Harris case gives the Harris driver's flapping at collective:4", 
   // the case file's path: the rotor driver's reader and run_rotor_case (full trim on thrust)
   const auto r = run_rotor_case(shipped("harris_collective4.toml"));
   REQUIRE(r.trim.converged);
+  CHECK(r.failed_checks.empty());  // FM > 1 here is forward flight: not checked
+  CHECK(r.converged);
   const auto& a = h.flap();
   const auto& b = r.trim.last.flap();
   INFO("harris driver: beta0 " << rad_to_deg(a.beta0) << " a1 " << rad_to_deg(a.a1) << " b1 "
@@ -251,3 +253,36 @@ TEST_CASE("a run that diverges leaves one valid CSV row per finished revolution"
   }
   fs::remove(csv);
 }
+
+TEST_CASE("a result that fails a physical check is not converged", "[cases][checks]") {
+  // The Caradonna-Tung hover case (thin airfoil) and a revolution summary of it: a figure of
+  // merit above 1 (a power below the ideal induced power CT^1.5 / sqrt 2) fails, a real one passes
+  const auto c = shipped("caradonna_tung_hover.toml");
+  analysis::revolution_summary s;
+  s.ct = 0.006;
+  s.cp = 0.8 * std::pow(s.ct, 1.5) / std::sqrt(2.0);  // FM = 1.25
+  s.figure_of_merit = std::pow(s.ct, 1.5) / (std::sqrt(2.0) * s.cp);
+  s.ct_over_sigma = s.ct / 0.1;
+  auto failed = detail::check_result(c, s, 0.1);
+  REQUIRE(failed.size() == 1);
+  CHECK(failed[0].what.find("figure of merit 1.25 > 1 in hover") != std::string::npos);
+  s.cp = 1.4 * std::pow(s.ct, 1.5) / std::sqrt(2.0);
+  s.figure_of_merit = std::pow(s.ct, 1.5) / (std::sqrt(2.0) * s.cp);
+  CHECK(detail::check_result(c, s, 0.1).empty());
+  // CT beyond what stalling airfoils can lift: the Harris case's table (cl_max about 1.4)
+  auto h = shipped("harris_collective4.toml");
+  analysis::revolution_summary t;
+  t.ct_over_sigma = 0.9;
+  failed = detail::check_result(h, t, 0.089);
+  REQUIRE(failed.size() == 1);
+  CHECK(failed[0].what.find("exceeds what the blades can lift") != std::string::npos);
+  t.ct_over_sigma = 0.08;
+  CHECK(detail::check_result(h, t, 0.089).empty());
+}
+
+// wake::vortex_particles takes a kernel (a vpm::regularization) first: a wrong first argument
+// is rejected where the type is named, not deep inside a step
+template <class K>
+concept names_a_free_wake = requires { typename wake::vortex_particles<K>; };
+static_assert(names_a_free_wake<vpm::winckelmans_leonard>);
+static_assert(!names_a_free_wake<double>);

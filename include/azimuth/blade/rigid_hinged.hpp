@@ -347,25 +347,25 @@ class rigid_hinged {
     // a blade locked at both hinges does not move: its mass does not enter (the loads are
     // aerodynamic; docs/rotor_cases.md, [mass])
     if (p_.flap.locked && p_.lag.locked) return;
+    // measured moments consistent with the blade's mass: S and I of a real distribution imply a
+    // mass of at least S^2 / I (all of it at the radius of gyration); more than 10 times the
+    // mass from mass_per_length is a typing error (an inertia in the wrong unit)
+    if ((p_.flap_first_moment || p_.flap_inertia) && m.mass > 0) {
+      const double sf = m.first_moment + m.mass * a;
+      const double inertia = m.second_moment + 2 * a * m.first_moment + m.mass * a * a;
+      const char* name = p_.flap_inertia ? "rigid_hinged_params.flap_inertia"
+                                         : "rigid_hinged_params.flap_first_moment";
+      require(inertia > 0 && sf * sf <= 10 * m.mass * inertia, name, "the flap moments S_beta = ",
+              sf, " kg m and I_beta = ", inertia, " kg m^2 imply a blade of at least S^2/I = ",
+              inertia > 0 ? sf * sf / inertia : 1e300,
+              " kg, more than 10 times the blade's mass from mass_per_length (", m.mass,
+              " kg): check their units");
+    }
     require(m.second_moment > 0, "rigid_hinged_params.mass_per_length",
             "the blade needs a positive inertia about its hinges (got ", m.second_moment,
             " kg m^2)");
     require(m.first_moment > 0, "rigid_hinged_params.mass_per_length",
             "the blade needs mass outboard of the hinges (first moment ", m.first_moment, " kg m)");
-    // measured moments consistent with the blade's mass: S and I of a real distribution imply a
-    // mass of at least S^2 / I (all of it at the radius of gyration); more than 10 times the
-    // mass from mass_per_length is a typing error (an inertia in the wrong unit)
-    if (p_.flap_first_moment || p_.flap_inertia) {
-      const auto f = moments_about_flap_hinge();
-      const double implied = sq(f.first_moment) / f.second_moment;
-      require(implied <= 10 * f.mass || f.mass == 0,
-              p_.flap_inertia ? "rigid_hinged_params.flap_inertia"
-                              : "rigid_hinged_params.flap_first_moment",
-              "the flap moments S_beta = ", f.first_moment, " kg m and I_beta = ", f.second_moment,
-              " kg m^2 imply a blade of at least S^2/I = ", implied,
-              " kg, more than 10 times the blade's mass from mass_per_length (", f.mass,
-              " kg): check their units");
-    }
   }
 
   rigid_hinged_params p_;

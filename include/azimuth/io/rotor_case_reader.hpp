@@ -658,6 +658,8 @@ inline rotor_case read_rotor_case(const std::filesystem::path& file,
       {"generalized_alpha.rho_inf", {&num, "rho_inf"}},
       {"planform.solidity", {&rotor, "chord"}},
       {"trim.lift_slope", {&trim, "lift_slope"}},
+      {"trim.target", {&trim, "target"}},
+      {"trim.method", {&trim, "method"}},
   };
   for (const char* h : {"flap", "lag"}) {
     const std::string hs = h;
