@@ -66,6 +66,40 @@ TEST_CASE("Harris, frozen inflow: the case layer reproduces the code before it",
   }
 }
 
+TEST_CASE("Harris, elastic blades: the case layer reproduces the code before it",
+          "[regression][harris][beam]") {
+  harris::run_settings rs;  // harris --blade beam --stations 12 --beam-elements 8 (Drees, trimmed)
+  rs.blade = blade_kind::beam;
+  rs.stations = 12;
+  rs.elements = 8;
+  WARN("beam: largest change " << largest_change("harris_beam_before_case_layer.csv", rs, 1e-3)
+                               << " deg");
+}
+
+TEST_CASE("Harris, free wake: the case layer reproduces the code before it",
+          "[regression][harris][vpm]") {
+  // two revolutions at 20 deg per step with 12 strips, revolution against revolution: harris
+  // --wake vpm --revs 2 --deg-per-step 20 --stations 12 --average-revs 1 [--trim none]
+  // [--blade beam --beam-elements 8]
+  harris::run_settings rs;
+  rs.wake = wake_kind::vpm;
+  rs.stations = 12;
+  rs.steps_per_revolution = 18;
+  rs.max_revolutions = 2;
+  rs.averaging_revolutions = 1;
+  harris::run_settings fixed = rs;
+  fixed.trim = false;
+  WARN("free wake: largest change "
+       << largest_change("harris_vpm_before_case_layer.csv", fixed, 1e-3) << " deg");
+  WARN("free wake, trimmed: largest change "
+       << largest_change("harris_vpm_trim_before_case_layer.csv", rs, 1e-3) << " deg");
+  harris::run_settings beam = fixed;
+  beam.blade = blade_kind::beam;
+  beam.elements = 8;
+  WARN("free wake, elastic blades: largest change "
+       << largest_change("harris_beam_vpm_before_case_layer.csv", beam, 1e-3) << " deg");
+}
+
 TEST_CASE("Harris, coupled step: reproduces the per-blade step it replaced",
           "[regression][harris]") {
   for (const auto law : {wake_kind::drees, wake_kind::uniform}) {

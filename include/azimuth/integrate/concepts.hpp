@@ -51,9 +51,21 @@ concept implicit_second_order_integrator = requires(const I& i) {
 
 /// True when integrator I suits a blade model of kind Kind (the `integrator_kind` a blade model
 /// declares). A wrong pair fails at compile time on this concept, naming both types.
+/// The two halves of integrator_of_kind, named so that a compiler's error on a wrong pair says
+/// what the blade needs: a blade of explicit_ode_kind (blade::rigid_hinged) takes an
+/// ode_integrator (integrate::rk4, dopri5, euler) ...
 template <class I, class Kind>
-concept integrator_of_kind = (std::same_as<Kind, explicit_ode_kind> && ode_integrator<I>) ||
-                             (std::same_as<Kind, implicit_second_order_kind> &&
-                              implicit_second_order_integrator<I>);
+concept explicit_blade_takes_an_ode_integrator_such_as_rk4 =
+    std::same_as<Kind, explicit_ode_kind> && ode_integrator<I>;
+/// ... and a blade of implicit_second_order_kind (blade::elastic_blade) an implicit scheme's
+/// settings (integrate::generalized_alpha).
+template <class I, class Kind>
+concept elastic_blade_takes_an_implicit_scheme_such_as_generalized_alpha =
+    std::same_as<Kind, implicit_second_order_kind> && implicit_second_order_integrator<I>;
+
+template <class I, class Kind>
+concept integrator_of_kind =
+    explicit_blade_takes_an_ode_integrator_such_as_rk4<I, Kind> ||
+    elastic_blade_takes_an_implicit_scheme_such_as_generalized_alpha<I, Kind>;
 
 }  // namespace azimuth::integrate
