@@ -163,6 +163,29 @@ if(AZIMUTH_BUILD_TESTS)
                        -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exit_status.cmake)
     endforeach()
   endif()
+  if(TARGET rotor)
+    # restart files: two revolutions written, resumed, and refused by another case
+    set(azimuth_restart_case ${CMAKE_CURRENT_SOURCE_DIR}/rotor/cases/harris_collective4.toml)
+    set(azimuth_restart_file ${CMAKE_CURRENT_BINARY_DIR}/rotor_restart.rst)
+    add_test(NAME example_rotor_restart_write
+             COMMAND ${CMAKE_COMMAND}
+                     "-DCOMMAND=$<TARGET_FILE:rotor>;${azimuth_restart_case};--set;trim.target=none;--set;numerics.max_revolutions=2;--restart;${azimuth_restart_file}"
+                     -DSTATUS=3 -DEXPECT=state\ written\ to
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exit_status.cmake)
+    set_tests_properties(example_rotor_restart_write PROPERTIES FIXTURES_SETUP rotor_restart)
+    add_test(NAME example_rotor_restart_resume
+             COMMAND ${CMAKE_COMMAND}
+                     "-DCOMMAND=$<TARGET_FILE:rotor>;${azimuth_restart_case};--set;trim.target=thrust;--from;${azimuth_restart_file}"
+                     -DSTATUS=0 -DEXPECT=from\ .*rotor_restart.rst.*converged\ yes
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exit_status.cmake)
+    add_test(NAME example_rotor_restart_refused
+             COMMAND ${CMAKE_COMMAND}
+                     "-DCOMMAND=$<TARGET_FILE:rotor>;${azimuth_restart_case};--set;wake.model=uniform;--from;${azimuth_restart_file}"
+                     -DSTATUS=1 -DEXPECT=written\ by\ another\ case:\ wake.model
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exit_status.cmake)
+    set_tests_properties(example_rotor_restart_resume example_rotor_restart_refused PROPERTIES
+                         FIXTURES_REQUIRED rotor_restart)
+  endif()
   # Command-line errors exit with status 2 (azimuth_examples/cli_exit.hpp), --help with 0.
   set(azimuth_cli_checks)
   if(TARGET beam)
