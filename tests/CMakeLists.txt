@@ -96,8 +96,24 @@ foreach(src IN LISTS azimuth_test_sources)
   endif()
   # [long] test cases (Catch2 tag) take tens of seconds under the sanitizers and repeat code paths
   # that a shorter case of the same file runs there: the sanitizer build leaves them out.
-  add_test(NAME ${name} COMMAND ${name} ${azimuth_test_args})
+  if(name STREQUAL "test_vpm_isa")
+    # the AVX2 unit's kernels run in their own case, through isa_gate (below)
+    add_test(NAME ${name} COMMAND ${name} "~[avx2]")  # (it has no [long] cases)
+  else()
+    add_test(NAME ${name} COMMAND ${name} ${azimuth_test_args})
+  endif()
 endforeach()
+
+# isa_gate <isa> <program> [args]: runs the program on a CPU with the instruction set, else exits
+# 77, which the tests below declare as their skip code (ctest prints "Skipped").
+add_executable(isa_gate ${CMAKE_CURRENT_SOURCE_DIR}/isa_gate.cpp)
+target_link_libraries(isa_gate PRIVATE azimuth_warnings)
+# azimuth_gated_test(<name> <isa> <test target> [args...]): ctest <name> runs the target through
+# isa_gate, with AZIMUTH_VPM_ISA=<isa> in its environment.
+function(azimuth_gated_test name isa target)
+  add_test(NAME ${name} COMMAND isa_gate ${isa} $<TARGET_FILE:${target}> ${ARGN})
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT AZIMUTH_VPM_ISA=${isa})
+endfunction()
 
 # test_vpm_isa links a baseline and an AVX2 translation unit of the same kernel headers
 if(azimuth_has_avx2)
@@ -105,11 +121,12 @@ if(azimuth_has_avx2)
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_vpm_isa_avx2_tu.cpp
                               PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
   target_compile_definitions(test_vpm_isa PRIVATE AZIMUTH_TEST_HAS_AVX2_TU)
+  azimuth_gated_test(test_vpm_isa_avx2 avx2 test_vpm_isa "[avx2]")
 endif()
 
 # The SIMD kernel test again for wider instruction sets (batch width follows the compile target):
-# AVX2 + FMA and AVX-512, where the compiler has the flags; each skips itself at run time on a
-# CPU without the instruction set.
+# AVX2 + FMA and AVX-512, where the compiler has the flags; each runs through isa_gate, so that a
+# CPU without the instruction set reports it as skipped.
 set(azimuth_isa_avx2 -mavx2 -mfma)
 set(azimuth_isa_avx512 -mavx2 -mfma -mavx512f -mavx512cd -mavx512dq -mavx512bw -mavx512vl)
 set(AZIMUTH_TEST_ISA_VARIANTS "avx2;avx512" CACHE STRING
@@ -122,7 +139,7 @@ foreach(isa IN LISTS AZIMUTH_TEST_ISA_VARIANTS)
                                           Catch2::Catch2)
     target_compile_options(${name} PRIVATE ${azimuth_isa_${isa}} $<$<CONFIG:Release>:-O1>)
     target_compile_definitions(${name} PRIVATE AZIMUTH_TEST_ISA_VARIANT)
-    add_test(NAME ${name} COMMAND ${name})
+    azimuth_gated_test(${name} ${isa} ${name})
   endif()
 endforeach()
 

@@ -47,6 +47,10 @@ double rel_rms(const std::vector<float>& a, const std::vector<double>& b) {
 
 TEST_CASE("each instruction set has its own kernel symbols", "[vpm][isa]") {
   const isa_probe::probe base = isa_probe::baseline_probe();
+  const std::size_t n = 1500;
+  const auto ref = reference(n);
+  CHECK(rel_rms(base.direct(n), ref) < 1e-5);
+  CHECK(rel_rms(base.tree(n), ref) < 1e-4);
 #if defined(AZIMUTH_TEST_HAS_AVX2_TU)
   const isa_probe::probe avx2 = isa_probe::avx2_probe();
   INFO("baseline unit: " << base.arch << ", AVX2 unit: " << avx2.arch);
@@ -55,19 +59,18 @@ TEST_CASE("each instruction set has its own kernel symbols", "[vpm][isa]") {
   // both units would name the same symbol and the linker would keep one body for both
   CHECK(base.kernel != avx2.kernel);
   CHECK(base.direct != avx2.direct);
-  const std::size_t n = 1500;
-  const auto ref = reference(n);
-  CHECK(rel_rms(base.direct(n), ref) < 1e-5);
-  CHECK(rel_rms(base.tree(n), ref) < 1e-4);
-  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
-    CHECK(rel_rms(avx2.direct(n), ref) < 1e-5);
-    CHECK(rel_rms(avx2.tree(n), ref) < 1e-4);
-  } else {
-    WARN("this CPU lacks AVX2: the AVX2 unit's kernels were not run");
-  }
 #else
   WARN("the compiler lacks -mavx2 -mfma: single translation unit (" << base.arch << ")");
-  const std::size_t n = 1500;
-  CHECK(rel_rms(base.direct(n), reference(n)) < 1e-5);
 #endif
 }
+
+#if defined(AZIMUTH_TEST_HAS_AVX2_TU)
+// Runs AVX2 code: ctest runs this case through tests/isa_gate.cpp (a skip without AVX2 + FMA).
+TEST_CASE("the AVX2 unit's kernels compute the induction", "[vpm][isa][avx2]") {
+  const isa_probe::probe avx2 = isa_probe::avx2_probe();
+  const std::size_t n = 1500;
+  const auto ref = reference(n);
+  CHECK(rel_rms(avx2.direct(n), ref) < 1e-5);
+  CHECK(rel_rms(avx2.tree(n), ref) < 1e-4);
+}
+#endif

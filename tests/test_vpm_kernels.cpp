@@ -10,9 +10,12 @@
 #include "azimuth/wake/vortex_particles/induction_reference.hpp"
 #include "azimuth/wake/vortex_particles/induction_simd.hpp"
 
-// Kernels under test. The AVX2 / AVX-512 builds of this file (AZIMUTH_TEST_ISA_VARIANT) take the
-// default kernel and the Gaussian (xsimd exp/erf) only, to keep compile time down; the baseline
-// build takes all four.
+// The header's kernels, compiled in this unit (the test does not link azimuth::compiled: the
+// precompiled variants are tested by test_vpm_dispatch). Kernels under test: the AVX2 / AVX-512
+// builds of this file (AZIMUTH_TEST_ISA_VARIANT) take the default kernel and the Gaussian (xsimd
+// exp/erf) only, to keep compile time down; the baseline build takes all four. The AVX2 / AVX-512
+// builds run through tests/isa_gate.cpp, which reports them as skipped (ctest) on a CPU without
+// the instruction set.
 #if defined(AZIMUTH_TEST_ISA_VARIANT)
 #define AZIMUTH_TEST_KERNELS winckelmans_leonard, gaussian
 #else
@@ -22,27 +25,6 @@
 namespace {
 
 using namespace azimuth::vpm;
-
-/// Whether this CPU runs the instruction set the file was compiled for (the file is also built
-/// with -mavx2 / -mavx512*, see CMakeLists.txt; those builds skip themselves elsewhere).
-bool isa_available() {
-#if defined(__GNUC__) && defined(__AVX512F__)
-  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-         __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
-#elif defined(__GNUC__) && defined(__AVX2__)
-  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-#else
-  return true;
-#endif
-}
-
-#define AZIMUTH_REQUIRE_ISA()                                                 \
-  do {                                                                        \
-    if (!isa_available()) {                                                   \
-      WARN("skipped: this CPU lacks the instruction set of this test build"); \
-      return;                                                                 \
-    }                                                                         \
-  } while (false)
 
 /// A random particle set in [-1, 1]^3: strengths in [-1, 1]^3, cores 0.05 .. 0.15.
 template <class S>
@@ -167,7 +149,6 @@ int kernel_id() {
 
 TEMPLATE_TEST_CASE("SIMD induction matches the scalar reference", "[vpm][kernels]",
                    AZIMUTH_TEST_KERNELS) {
-  AZIMUTH_REQUIRE_ISA();
   SECTION("double") {
     compare_simd_reference<TestType, double, double>(1e-12);
   }
@@ -181,7 +162,6 @@ TEMPLATE_TEST_CASE("SIMD induction matches the scalar reference", "[vpm][kernels
 
 TEMPLATE_TEST_CASE("SIMD velocity on dense fields (centred blocks) matches the reference",
                    "[vpm][kernels]", double, float) {
-  AZIMUTH_REQUIRE_ISA();
   // Dense fields take the Morton-sorted centred formulation on compact blocks (and its direct
   // fallback on blocks that straddle a jump of the Morton curve); sparse ones mostly the direct
   // path, which the test above covers.
@@ -207,7 +187,6 @@ TEMPLATE_TEST_CASE("SIMD velocity on dense fields (centred blocks) matches the r
 }
 
 TEMPLATE_TEST_CASE("coincident particles give no NaN", "[vpm][kernels]", AZIMUTH_TEST_KERNELS) {
-  AZIMUTH_REQUIRE_ISA();
   // 19 particles, each position used twice (pairs of coincident particles), and targets that
   // sit exactly on sources.
   particles<double> p(38, 7);
@@ -255,7 +234,6 @@ TEMPLATE_TEST_CASE("coincident particles give no NaN", "[vpm][kernels]", AZIMUTH
 
 TEMPLATE_TEST_CASE("single-particle velocity matches the kernel's closed form", "[vpm][kernels]",
                    AZIMUTH_TEST_KERNELS) {
-  AZIMUTH_REQUIRE_ISA();
   // Source at the origin with alpha = Gamma e_z; target at r e_x (+ a small tilt): with
   // r x alpha = (0, -r Gamma, 0), u = (0, Gamma g(rho) / (4 pi r^2), 0).
   const double gamma = 0.7, sigma = 0.3;
@@ -285,7 +263,6 @@ TEMPLATE_TEST_CASE("single-particle velocity matches the kernel's closed form", 
 }
 
 TEST_CASE("Gaussian kernel tends to its core limit as r -> 0", "[vpm][kernels]") {
-  AZIMUTH_REQUIRE_ISA();
   // g = sqrt(2/pi) (rho^3/3 - rho^5/10 + ...), so f -> sqrt(2/pi) / (3 s^3) and
   // df/d(r^2) -> -sqrt(2/pi) / (10 s^5).
   const double s = 0.25, c = std::sqrt(2.0 / std::numbers::pi);
@@ -301,7 +278,6 @@ TEST_CASE("Gaussian kernel tends to its core limit as r -> 0", "[vpm][kernels]")
 
 TEMPLATE_TEST_CASE("velocity gradient matches central differences of the velocity",
                    "[vpm][kernels]", AZIMUTH_TEST_KERNELS) {
-  AZIMUTH_REQUIRE_ISA();
   const particles<double> p(60, 11);
   const particles<double> t(9, 12);
   for (bool sym : {false, true}) {
@@ -336,7 +312,6 @@ TEMPLATE_TEST_CASE("velocity gradient matches central differences of the velocit
 
 TEMPLATE_TEST_CASE("SIMD results do not depend on the thread count", "[vpm][kernels]", float,
                    double) {
-  AZIMUTH_REQUIRE_ISA();
   // 2000^2 pairs: above the serial cut-off (simd_tuning::serial_pairs), so 2 threads do split it
   static_assert(2000.0 * 2000.0 >= default_simd_tuning.serial_pairs);
   const particles<TestType> p(2000, 5, 1.5);
