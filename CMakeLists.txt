@@ -69,12 +69,32 @@ add_library(azimuth_examples_common INTERFACE)
 target_include_directories(azimuth_examples_common INTERFACE ${PROJECT_SOURCE_DIR}/examples/common)
 target_link_libraries(azimuth_examples_common INTERFACE azimuth::azimuth)
 
-# --- the Hodges beam compiled once, for our own tests and drivers (not installed) ---------------
-# The library stays header-only; this target builds the beam's non-template functions in a few
-# translation units (src/beam/) and makes its users see declarations only
-# (AZIMUTH_BEAM_SEPARATE_COMPILATION, include/azimuth/blade/hodges_beam/detail/config.hpp), so a
-# test that includes the beam does not compile its kernels, sparse LU and eigensolvers again.
-if(AZIMUTH_BUILD_TESTS OR AZIMUTH_BUILD_EXAMPLES)
+# --- azimuth::compiled: the compiled part of the library (optional; installed and exported) -----
+# The headers alone are the library (azimuth::azimuth). azimuth::compiled adds, compiled once:
+#  - the Hodges beam's non-template functions (src/beam/): its users see declarations only
+#    (AZIMUTH_BEAM_SEPARATE_COMPILATION, include/azimuth/blade/hodges_beam/detail/config.hpp);
+#  - with AZIMUTH_DISPATCH, the particle kernels (src/vpm/: the kernels of kernels.hpp, float and
+#    double, velocity and gradient, direct sum and treecode) for the baseline and for each
+#    instruction set of AZIMUTH_DISPATCH_ISAS, chosen at run time by CPUID; its users' calls of
+#    induce_simd / induce_tree go there (AZIMUTH_VPM_DISPATCH, wake/vortex_particles/dispatch.hpp).
+# The library target carries no -march; docs/building.md has the targets, options and costs.
+option(AZIMUTH_COMPILED "Build (and install) the compiled library azimuth::compiled: the Hodges \
+beam's non-template functions and the particle kernels with run-time instruction-set dispatch. \
+OFF: header-only, our tests and drivers then compile everything in their own units"
+       ${PROJECT_IS_TOP_LEVEL})
+set(azimuth_dispatch_default OFF)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  set(azimuth_dispatch_default ON)
+endif()
+option(AZIMUTH_DISPATCH "With AZIMUTH_COMPILED: precompile the particle kernels for several \
+instruction sets and choose one at run time (x86-64 Linux, GNU ld and objcopy)"
+       ${azimuth_dispatch_default})
+set(AZIMUTH_DISPATCH_ISAS "avx2;avx512" CACHE STRING
+    "Instruction sets the particle kernels are precompiled for beside the baseline (subset of avx2;avx512)")
+set(azimuth_compiled_built OFF)
+set(azimuth_dispatch_built OFF)
+if(AZIMUTH_COMPILED)
+  set(azimuth_compiled_built ON)
   set(azimuth_beam_sources src/beam/model.cpp src/beam/line.cpp src/beam/kernels.cpp
                            src/beam/assembly.cpp src/beam/lu.cpp src/beam/solve.cpp
                            src/beam/modal.cpp src/beam/modal_dense.cpp src/beam/modal_arnoldi.cpp
@@ -82,33 +102,125 @@ if(AZIMUTH_BUILD_TESTS OR AZIMUTH_BUILD_EXAMPLES)
   if(TARGET tomlplusplus::tomlplusplus)
     list(APPEND azimuth_beam_sources src/beam/beam_case.cpp)
   endif()
-  # azimuth::beam for the tests (no -march); azimuth::beam_native for the drivers under
-  # AZIMUTH_NATIVE: Eigen's fixed-size types must be laid out alike in the library and its users.
-  set(azimuth_beam_variants azimuth_beam)
-  if(AZIMUTH_NATIVE AND AZIMUTH_NATIVE_EXAMPLES AND AZIMUTH_BUILD_EXAMPLES)
-    list(APPEND azimuth_beam_variants azimuth_beam_native)
-  endif()
-  foreach(lib IN LISTS azimuth_beam_variants)
-    add_library(${lib} STATIC ${azimuth_beam_sources})
-    target_link_libraries(${lib} PUBLIC azimuth::azimuth PRIVATE azimuth_warnings)
-    if(TARGET tomlplusplus::tomlplusplus)
-      target_link_libraries(${lib} PUBLIC tomlplusplus::tomlplusplus)
-    endif()
-    target_compile_definitions(${lib} PUBLIC AZIMUTH_BEAM_SEPARATE_COMPILATION)
-  endforeach()
   # Eigen's dense EigenSolver alone is 1.8 GB of compiler memory under ASan+UBSan at -O1 with full
   # debug info (scripts/test's sanitizer build is a Debug build): line tables only there.
   set_source_files_properties(src/beam/modal_eigen.cpp PROPERTIES
                               COMPILE_OPTIONS "$<$<CONFIG:Debug>:-g1>")
-  add_library(azimuth::beam ALIAS azimuth_beam)
+
+  # The kernel variants: one object library per instruction set (its -m flags), whose objects are
+  # linked into one relocatable object with every symbol local but its entry
+  # azimuth_vpm_variant_<isa> (ld -r, objcopy): inline code outside the instruction set's
+  # namespace (the standard library, the octree) is then not shared between the variants, where
+  # the linker could otherwise give the baseline variant an AVX-512 copy of it.
+  set(azimuth_dispatch_objects)
+  set(azimuth_dispatch_isas)
+  if(AZIMUTH_DISPATCH)
+    include(CheckCXXCompilerFlag)
+    find_program(AZIMUTH_OBJCOPY NAMES objcopy ${CMAKE_OBJCOPY})
+    if(NOT CMAKE_LINKER OR NOT AZIMUTH_OBJCOPY)
+      message(FATAL_ERROR "AZIMUTH_DISPATCH needs GNU ld and objcopy (binutils), or -DAZIMUTH_DISPATCH=OFF")
+    endif()
+    set(azimuth_isa_flags_baseline "")
+    set(azimuth_isa_flags_avx2 -mavx2 -mfma)
+    set(azimuth_isa_flags_avx512 -mavx2 -mfma -mavx512f -mavx512cd -mavx512dq -mavx512bw -mavx512vl)
+    set(azimuth_dispatch_isas baseline)
+    foreach(isa IN LISTS AZIMUTH_DISPATCH_ISAS)
+      if(NOT isa MATCHES "^(avx2|avx512)$")
+        message(FATAL_ERROR "AZIMUTH_DISPATCH_ISAS: unknown instruction set '${isa}' (known: avx2, avx512)")
+      endif()
+      string(REPLACE ";" " " flags "${azimuth_isa_flags_${isa}}")
+      check_cxx_compiler_flag("${flags}" azimuth_compiler_has_${isa})
+      if(azimuth_compiler_has_${isa})
+        list(APPEND azimuth_dispatch_isas ${isa})
+      else()
+        message(STATUS "azimuth: the compiler lacks ${flags}: no ${isa} kernels")
+      endif()
+    endforeach()
+    set(azimuth_vpm_sources src/vpm/variant.cpp src/vpm/simd_float.cpp src/vpm/simd_double.cpp
+                            src/vpm/tree_float.cpp src/vpm/tree_double.cpp)
+    foreach(isa IN LISTS azimuth_dispatch_isas)
+      set(lib azimuth_vpm_${isa})
+      add_library(${lib} OBJECT ${azimuth_vpm_sources})
+      target_link_libraries(${lib} PRIVATE azimuth::azimuth azimuth_warnings)
+      if(OpenMP_CXX_FOUND)
+        target_link_libraries(${lib} PRIVATE OpenMP::OpenMP_CXX)
+      endif()
+      # GCC: weak rather than STB_GNU_UNIQUE definitions of inline static data, which objcopy
+      # would leave global
+      target_compile_options(${lib} PRIVATE ${azimuth_isa_flags_${isa}}
+                             $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
+      target_compile_definitions(${lib} PRIVATE AZIMUTH_VPM_VARIANT=${isa})
+      if(BUILD_SHARED_LIBS)
+        set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+      endif()
+      set(obj ${PROJECT_BINARY_DIR}/azimuth_vpm_${isa}.o)
+      add_custom_command(OUTPUT ${obj}
+        COMMAND ${CMAKE_LINKER} -r -d --force-group-allocation -o ${obj} $<TARGET_OBJECTS:${lib}>
+        COMMAND ${AZIMUTH_OBJCOPY} --keep-global-symbol=azimuth_vpm_variant_${isa} ${obj}
+        DEPENDS ${lib} $<TARGET_OBJECTS:${lib}>
+        COMMAND_EXPAND_LISTS VERBATIM
+        COMMENT "azimuth: the ${isa} particle kernels as one object with one global symbol")
+      list(APPEND azimuth_dispatch_objects ${obj})
+    endforeach()
+    set(azimuth_dispatch_built ON)
+    string(REPLACE ";" ", " azimuth_dispatch_list "${azimuth_dispatch_isas}")
+    message(STATUS "azimuth: particle kernels precompiled for ${azimuth_dispatch_list}")
+  endif()
+
+  # azimuth::compiled (installed) and, for the drivers under AZIMUTH_NATIVE, azimuth_beam_native:
+  # the beam compiled -march=native, since Eigen's fixed-size types must be laid out alike in the
+  # library and its users (the kernel variants are the same objects in both).
+  foreach(isa IN LISTS azimuth_dispatch_isas)
+    string(TOUPPER ${isa} ISA)
+    set_property(SOURCE src/vpm/dispatch.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+                 AZIMUTH_VPM_HAVE_${ISA}=1)
+  endforeach()
+  set(azimuth_compiled_variants azimuth_compiled)
+  if(AZIMUTH_NATIVE AND AZIMUTH_NATIVE_EXAMPLES AND AZIMUTH_BUILD_EXAMPLES)
+    list(APPEND azimuth_compiled_variants azimuth_beam_native)
+  endif()
+  foreach(lib IN LISTS azimuth_compiled_variants)
+    add_library(${lib} ${azimuth_beam_sources})
+    target_link_libraries(${lib} PUBLIC azimuth::azimuth PRIVATE $<BUILD_INTERFACE:azimuth_warnings>)
+    if(TARGET tomlplusplus::tomlplusplus)
+      target_link_libraries(${lib} PUBLIC tomlplusplus::tomlplusplus)
+    endif()
+    target_compile_definitions(${lib} PUBLIC AZIMUTH_BEAM_SEPARATE_COMPILATION)
+    if(azimuth_dispatch_built)
+      target_sources(${lib} PRIVATE src/vpm/dispatch.cpp ${azimuth_dispatch_objects})
+      # the users' calls of the shipped kernels go to the precompiled variants
+      target_compile_definitions(${lib} INTERFACE AZIMUTH_VPM_DISPATCH)
+      if(OpenMP_CXX_FOUND)
+        # the variants' OpenMP runtime (their threads follow the caller: dispatch.hpp)
+        target_link_libraries(${lib} PRIVATE $<LINK_ONLY:OpenMP::OpenMP_CXX>)
+      endif()
+    endif()
+  endforeach()
+  set_target_properties(azimuth_compiled PROPERTIES EXPORT_NAME compiled)
+  # x86-64: Eigen's alignment of the library's own build (16 bytes, SSE2) for its users too, so
+  # that a user compiled with -mavx or -march=native lays out the beam's fixed-size Eigen members
+  # and allocates Eigen's memory as the library does (Eigen's EIGEN_MAX_ALIGN_BYTES, meant for this).
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+    target_compile_definitions(azimuth_compiled PUBLIC EIGEN_MAX_ALIGN_BYTES=16)
+  endif()
+  add_library(azimuth::compiled ALIAS azimuth_compiled)
   if(TARGET azimuth_beam_native)
     target_link_libraries(azimuth_beam_native PUBLIC azimuth_native)
     # GCC 12 false positive inside Eigen's AVX-512 GEMM packing (SparseLU) under -march=native.
     target_compile_options(azimuth_beam_native PRIVATE -Wno-maybe-uninitialized)
-    add_library(azimuth::beam_native ALIAS azimuth_beam_native)
-  else()
-    add_library(azimuth::beam_native ALIAS azimuth_beam)
   endif()
+else()
+  # header-only: our tests and drivers compile the beam and the kernels themselves
+  add_library(azimuth_compiled INTERFACE)
+  target_link_libraries(azimuth_compiled INTERFACE azimuth::azimuth)
+  add_library(azimuth::compiled ALIAS azimuth_compiled)
+endif()
+# What our tests (azimuth::beam) and drivers (azimuth::beam_native) link.
+add_library(azimuth::beam ALIAS azimuth_compiled)
+if(TARGET azimuth_beam_native)
+  add_library(azimuth::beam_native ALIAS azimuth_beam_native)
+else()
+  add_library(azimuth::beam_native ALIAS azimuth_compiled)
 endif()
 
 # --- install + export --------------------------------------------------------------------------
@@ -119,11 +231,32 @@ install(EXPORT azimuthTargets NAMESPACE azimuth::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/azimuth)
 install(EXPORT azimuthOpenMPTargets NAMESPACE azimuth::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/azimuth)
+if(azimuth_compiled_built)
+  install(TARGETS azimuth_compiled EXPORT azimuthCompiledTargets)
+  install(EXPORT azimuthCompiledTargets NAMESPACE azimuth::
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/azimuth)
+endif()
+# what the installed package's config needs to know of this build (cmake/azimuthConfig.cmake.in)
+set(AZIMUTH_CONFIG_COMPILED ${azimuth_compiled_built})
+set(AZIMUTH_CONFIG_COMPILED_OPENMP OFF)
+if(azimuth_dispatch_built AND OpenMP_CXX_FOUND)
+  set(AZIMUTH_CONFIG_COMPILED_OPENMP ON)
+endif()
+set(AZIMUTH_CONFIG_COMPILED_TOML OFF)
+if(azimuth_compiled_built AND TARGET tomlplusplus::tomlplusplus)
+  set(AZIMUTH_CONFIG_COMPILED_TOML ON)
+endif()
+set(AZIMUTH_CONFIG_DISPATCH_ISAS "${azimuth_dispatch_isas}")
 configure_package_config_file(cmake/azimuthConfig.cmake.in
   ${PROJECT_BINARY_DIR}/azimuthConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/azimuth)
+# header-only: any architecture; with the compiled library, the one it was built for
+set(azimuth_arch_independent ARCH_INDEPENDENT)
+if(azimuth_compiled_built)
+  set(azimuth_arch_independent)
+endif()
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/azimuthConfigVersion.cmake
-  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  COMPATIBILITY SameMinorVersion ${azimuth_arch_independent})
 install(FILES ${PROJECT_BINARY_DIR}/azimuthConfig.cmake
               ${PROJECT_BINARY_DIR}/azimuthConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/azimuth)

@@ -20,9 +20,17 @@ target_compile_options(azimuth_catch_main PRIVATE -O1
 file(GLOB azimuth_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 # *_tu.cpp: extra translation units of a test (not tests of their own)
 list(FILTER azimuth_test_sources EXCLUDE REGEX "_tu\\.cpp$")
-# What every test gets: the libraries, warnings, -O1 in Release, the data directories.
+# Tests of the header-only path of the particle kernels: they compile the kernels themselves
+# and do not link azimuth::compiled (whose precompiled variants test_vpm_dispatch tests).
+set(azimuth_header_only_tests test_vpm_kernels test_vpm_isa)
+# What every test gets: the libraries (azimuth::compiled: the beam compiled once and, with
+# AZIMUTH_DISPATCH, the precompiled particle kernels), warnings, -O1 in Release, the data
+# directories.
 function(azimuth_test_setup target)
-  target_link_libraries(${target} PRIVATE azimuth::openmp azimuth_examples_common azimuth::beam
+  if(NOT target IN_LIST azimuth_header_only_tests)
+    target_link_libraries(${target} PRIVATE azimuth::beam)
+  endif()
+  target_link_libraries(${target} PRIVATE azimuth::openmp azimuth_examples_common
                                           azimuth_warnings azimuth_catch_main Catch2::Catch2)
   # -O1 in Release: 40 % less compile time than -O3 and 20 % less than -O2 (scripts/test builds
   # every test twice; docs/building.md); the drivers and benchmarks keep -O3.
@@ -80,6 +88,9 @@ foreach(src IN LISTS azimuth_test_sources)
   if(name MATCHES "^test_rotor_case" OR NOT azimuth_beam_case EQUAL -1)
     set(azimuth_needs_toml ON)
   endif()
+  if(name STREQUAL "test_vpm_dispatch" AND NOT azimuth_dispatch_built)
+    continue()  # the precompiled kernels are not built (AZIMUTH_COMPILED or AZIMUTH_DISPATCH off)
+  endif()
   if(azimuth_needs_toml AND NOT tomlplusplus_FOUND)
     message(STATUS "azimuth: toml++ not found, ${name} is not built")
     continue()
@@ -91,7 +102,7 @@ foreach(src IN LISTS azimuth_test_sources)
   azimuth_test_setup(${name})
   if(azimuth_needs_toml)
     target_link_libraries(${name} PRIVATE tomlplusplus::tomlplusplus)
-  elseif(AZIMUTH_TEST_PCH AND NOT name STREQUAL "test_vpm_isa")
+  elseif(AZIMUTH_TEST_PCH AND NOT name IN_LIST azimuth_header_only_tests)
     target_precompile_headers(${name} REUSE_FROM azimuth_test_pch)
   endif()
   # [long] test cases (Catch2 tag) take tens of seconds under the sanitizers and repeat code paths
@@ -114,6 +125,17 @@ function(azimuth_gated_test name isa target)
   add_test(NAME ${name} COMMAND isa_gate ${isa} $<TARGET_FILE:${target}> ${ARGN})
   set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT AZIMUTH_VPM_ISA=${isa})
 endfunction()
+
+# The precompiled kernels of azimuth::compiled: test_vpm_dispatch with the automatic choice (above),
+# then forced to each instruction set built (AZIMUTH_VPM_ISA; skipped on a CPU without it), and
+# with an invalid AZIMUTH_VPM_ISA.
+if(TARGET test_vpm_dispatch)
+  foreach(isa IN LISTS azimuth_dispatch_isas)
+    azimuth_gated_test(test_vpm_dispatch_${isa} ${isa} test_vpm_dispatch ${azimuth_test_args})
+  endforeach()
+  add_test(NAME test_vpm_dispatch_bad_env COMMAND test_vpm_dispatch "[bad-env]")
+  set_tests_properties(test_vpm_dispatch_bad_env PROPERTIES ENVIRONMENT AZIMUTH_VPM_ISA=nonsense)
+endif()
 
 # test_vpm_isa links a baseline and an AVX2 translation unit of the same kernel headers
 if(azimuth_has_avx2)

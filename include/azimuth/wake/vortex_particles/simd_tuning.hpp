@@ -41,6 +41,9 @@ struct simd_tuning {
   /// serially: the OpenMP fork/join and spin-waits cost more than they save.
   double serial_pairs = double(1 << 20);
 
+  /// Member-wise equality (the precompiled kernels of azimuth::compiled are the default tuning's).
+  friend constexpr bool operator==(const simd_tuning&, const simd_tuning&) = default;
+
   /// Block of target batches of a formulation.
   constexpr int block(bool gradient, bool sorted) const noexcept {
     return gradient ? block_gradient : (sorted ? block_centred : block_velocity);

@@ -15,9 +15,11 @@
 #include <utility>
 #include <vector>
 
+#include "azimuth/wake/vortex_particles/detail/dispatch_table.hpp"
 #include "azimuth/wake/vortex_particles/detail/tree_far.hpp"
 #include "azimuth/wake/vortex_particles/detail/tree_near.hpp"
 #include "azimuth/wake/vortex_particles/octree.hpp"
+#include "azimuth/wake/vortex_particles/tree_params.hpp"
 
 #if defined(_OPENMP)
 #include <omp.h>
@@ -80,17 +82,6 @@ struct tree_settings {
   double direct_pairs_below = 0.0;
 };
 
-/// What the last evaluation did: counts and wall-clock times of its phases [s].
-struct tree_stats {
-  std::size_t source_nodes = 0, target_nodes = 0, source_leaves = 0, target_leaves = 0;
-  std::size_t m2l = 0;         ///< M2L operations (cell pairs through expansions)
-  double near_pairs = 0;       ///< pair interactions of the near field
-  double near_lane_pairs = 0;  ///< the same counted over whole register blocks (padding included)
-  double build_s = 0;          ///< trees and packing
-  double upward_s = 0;         ///< P2M and M2M
-  double descent_s = 0;        ///< the descent: M2L, L2L, near field, L2P
-};
-
 /// Reusable buffers of the treecode for one scalar S (a cache: copying gives an empty one).
 template <class S>
 struct tree_buffers {
@@ -105,6 +96,9 @@ struct tree_buffers {
   // far_field_rho of the last kernel and tolerance (computing it takes ~0.5 ms)
   std::string_view rho_kernel;
   double rho_tol = -1, rho_c = 0;
+  /// The buffers of a precompiled variant, when the calls go through the run-time dispatch
+  /// (azimuth::compiled; this object then only holds them and the stats).
+  azimuth::detail::vpm_dispatch::variant_cache dispatched;
 
   tree_buffers() = default;
   tree_buffers(const tree_buffers&) : tree_buffers() {}

@@ -1,0 +1,14 @@
+// A precompiled variant's direct sums (induce_simd) in float, for every shipped kernel.
+#include "variant.hpp"
+
+namespace azimuth::vpm {
+inline namespace AZIMUTH_VPM_ISA {
+namespace detail {
+
+void fill_simd_float(vd::kernel_variant& v) {
+  fill_simd<float, AZIMUTH_VPM_SHIPPED_KERNELS>(v);
+}
+
+}  // namespace detail
+}  // namespace AZIMUTH_VPM_ISA
+}  // namespace azimuth::vpm
