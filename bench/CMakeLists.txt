@@ -6,8 +6,11 @@ list(REMOVE_ITEM azimuth_bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/beam.cpp)
 foreach(src IN LISTS azimuth_bench_sources)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE azimuth::openmp azimuth_examples_common azimuth_warnings
-                                        azimuth_native benchmark::benchmark)
+  # azimuth::compiled: the precompiled particle kernels, chosen at run time (in a build without
+  # AZIMUTH_NATIVE the benchmarks' own code is SSE2; rows *_local/ time the header's code compiled
+  # here)
+  target_link_libraries(${name} PRIVATE azimuth::openmp azimuth_examples_common azimuth::compiled
+                                        azimuth_warnings azimuth_native benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE AZIMUTH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   # the compile options the benchmark gets, usage requirements included, for the check below

@@ -1,8 +1,11 @@
 // Micro-benchmarks of the vortex particle induction kernels against the machine's FMA peak.
 //
 // Reports interactions per second and the fraction of the measured FMA peak of the matching
-// precision (30 flops per velocity interaction, 70 per velocity+gradient interaction), for the
-// scalar reference and the SIMD kernel in float and double, on 1 thread and on all threads, and
+// precision (30 flops per velocity interaction, 70 per velocity+gradient interaction) of the
+// compile target's FMA loop (fraction_of_peak) and of the machine's widest FMA
+// (fraction_of_machine_peak), for the scalar reference and the SIMD kernel in float and double
+// (simd: the public induce_simd, precompiled and dispatched when linked with azimuth::compiled;
+// simd_local: the header's code compiled in this binary), on 1 thread and on all threads, and
 // the speedup of all threads over one (scaling/...). Each kernel evaluation is bracketed by peak
 // measurements on the same threads (see eval_with_peak).
 // Kernel: Winckelmans-Leonard (the library default), sources = targets = N, self-interaction.
@@ -18,6 +21,7 @@
 #include "azimuth/detail/simd.hpp"
 #include "azimuth/wake/vortex_particles/induction_reference.hpp"
 #include "azimuth/wake/vortex_particles/induction_simd.hpp"
+#include "kernel_summary.hpp"
 #include "peak.hpp"
 
 namespace {
@@ -65,8 +69,13 @@ struct field {
 /// Kernel evaluations, each bracketed by peak measurements (eval_with_peak); fraction_of_peak is
 /// the median of the paired ratios. Manual time: the reported time per iteration is the kernel's
 /// alone.
+/// Which code evaluates: the scalar reference, the public induce_simd (precompiled and chosen at
+/// run time when the benchmark links azimuth::compiled), or the header's code compiled in this
+/// binary for its compile target (detail::induce_simd_local).
+enum class path { reference, simd, local };
+
 template <class S>
-void bm_kernel(benchmark::State& state, bool grad, bool simd, int threads) {
+void bm_kernel(benchmark::State& state, bool grad, path how, int threads) {
   const std::size_t n = std::size_t(state.range(0));
   field<S> f(n);
   induction_options opt;
@@ -76,12 +85,15 @@ void bm_kernel(benchmark::State& state, bool grad, bool simd, int threads) {
   const double pairs = double(n) * double(n - 1);
   double secs = 0, last = 0.04;
   long evals = 0;
-  std::vector<double> ratios;
+  std::vector<double> ratios, machine_ratios;
   for (auto _ : state) {
     const paired_eval e = eval_with_peak<S>(
         [&] {
-          if (simd)
+          if (how == path::simd)
             induce_simd<kernel_t, S, S>(f.sources(), f.targets(), f.outputs(f.out_s, grad), opt);
+          else if (how == path::local)
+            detail::induce_simd_local<kernel_t, S, S, default_simd_tuning>(
+                f.sources(), f.targets(), f.outputs(f.out_s, grad), opt);
           else
             induce_reference<kernel_t, S>(f.sources(), f.targets(), f.outputs(f.out_d, grad), opt);
         },
@@ -91,6 +103,7 @@ void bm_kernel(benchmark::State& state, bool grad, bool simd, int threads) {
     last = e.dt;
     ++evals;
     ratios.push_back(pairs * flops / e.dt / e.peak);
+    machine_ratios.push_back(pairs * flops / e.dt / e.machine_peak);
   }
   const double rate = pairs * double(evals) / secs;
   state.counters["interactions_per_s"] = benchmark::Counter(rate);
@@ -99,6 +112,10 @@ void bm_kernel(benchmark::State& state, bool grad, bool simd, int threads) {
   // conservative: mean rate against the best per-core peak of the whole run
   state.counters["fraction_of_best_peak"] =
       benchmark::Counter(rate * flops / (threads * per_core_peak<S>()));
+  // against the machine's widest FMA (peak.hpp): the same in a -march=native build
+  state.counters["fraction_of_machine_peak"] = benchmark::Counter(median(machine_ratios));
+  state.counters["fraction_of_best_machine_peak"] =
+      benchmark::Counter(rate * flops / (threads * per_core_peak<S>(fma_width::machine)));
 }
 
 /// Thread scaling in one benchmark: each iteration evaluates the SIMD kernel on 1 thread and on
@@ -157,11 +174,19 @@ void register_precision() {
     for (int t : thread_counts) {
       const std::string name = what + "/simd/" + prec<S>() + "/threads:" + std::to_string(t);
       auto* b = benchmark::RegisterBenchmark(
-          name.c_str(), [grad, t](benchmark::State& s) { bm_kernel<S>(s, grad, true, t); });
+          name.c_str(), [grad, t](benchmark::State& s) { bm_kernel<S>(s, grad, path::simd, t); });
       b->UseManualTime()
           ->Unit(benchmark::kMillisecond)
           ->RangeMultiplier(2)
           ->Range(1 << 10, 1 << 16);
+      // the header's code compiled in this binary (a -march=native build: the native figure
+      // that the precompiled variants of a default build are compared with)
+      const std::string local = what + "/simd_local/" + prec<S>() + "/threads:" + std::to_string(t);
+      benchmark::RegisterBenchmark(
+          local.c_str(), [grad, t](benchmark::State& s) { bm_kernel<S>(s, grad, path::local, t); })
+          ->UseManualTime()
+          ->Unit(benchmark::kMillisecond)
+          ->Arg(1 << 14);
     }
     if (nt > 1) {
       const std::string name =
@@ -174,8 +199,8 @@ void register_precision() {
     }
     // scalar double-precision reference (serial), up to 16k
     const std::string name = what + "/reference/" + prec<S>() + "/threads:1";
-    benchmark::RegisterBenchmark(name.c_str(),
-                                 [grad](benchmark::State& s) { bm_kernel<S>(s, grad, false, 1); })
+    benchmark::RegisterBenchmark(
+        name.c_str(), [grad](benchmark::State& s) { bm_kernel<S>(s, grad, path::reference, 1); })
         ->UseManualTime()
         ->Unit(benchmark::kMillisecond)
         ->RangeMultiplier(2)
@@ -203,13 +228,10 @@ int main(int argc, char** argv) {
   argv = args.data();
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   // in the JSON context (stdout stays valid JSON with --benchmark_format=json) and on stderr
-  char line[160];
-  std::snprintf(line, sizeof line,
-                "per-core FMA peak: float %.1f GFLOP/s, double %.1f GFLOP/s (%zu/%zu lanes)",
-                per_core_peak<float>() * 1e-9, per_core_peak<double>() * 1e-9,
-                xsimd::batch<float>::size, xsimd::batch<double>::size);
-  std::fprintf(stderr, "%s\n", line);
-  benchmark::AddCustomContext("per_core_fma_peak", line);
+  const std::string peaks = peak_summary(), kernels = kernel_summary();
+  std::fprintf(stderr, "%s\n%s\n", peaks.c_str(), kernels.c_str());
+  benchmark::AddCustomContext("per_core_fma_peak", peaks);
+  benchmark::AddCustomContext("kernels", kernels);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -12,6 +12,9 @@
 // from the largest direct N measured in this run (direct runs up to 2^16).
 //
 //   tree/velocity_gradient/<float|double>/threads:<1|2>/<N>     N = 2^12 .. 2^20
+//   tree_local/velocity_gradient/<float|double>/threads:<1|2>/<N>   N = 2^16 .. 2^18: the
+//                                         header's treecode compiled in this binary (tree/ is the
+//                                         precompiled one when linked with azimuth::compiled)
 //   direct/velocity_gradient/<float|double>/threads:<1|2>/<N>   N = 2^12 .. 2^16
 //   sweep/velocity_gradient/float/threads:2/65536/order:<p>/theta:<theta>   error vs theta
 //   tune/velocity_gradient/float/threads:2/<N>/order:<p>/theta:<theta>/leaf:<L>  time and error
@@ -36,6 +39,7 @@
 
 #include "azimuth/wake/vortex_particles/induction_simd.hpp"
 #include "azimuth/wake/vortex_particles/treecode.hpp"
+#include "kernel_summary.hpp"
 #include "peak.hpp"
 
 namespace {
@@ -153,20 +157,21 @@ double rel_rms(const std::vector<S>& out, std::size_t n, const reference& r, std
 
 // --- paired, normalized timing ----------------------------------------------------------------
 
-/// One evaluation between two peak measurements (excluded from the benchmark's timer); returns
-/// the evaluation time normalized to the best per-core peak of the run [s].
+/// One evaluation between two peak measurements (excluded from the benchmark's timer when
+/// `state` is given: a call inside its timing loop); returns the evaluation time normalized to the
+/// best per-core peak of the run [s].
 template <class S, class F>
-double timed(benchmark::State& state, F&& eval, int threads, double& last) {
-  state.PauseTiming();
+double timed(benchmark::State* state, F&& eval, int threads, double& last) {
+  if (state) state->PauseTiming();
   const double before = paired_peak<S>(threads, std::clamp(0.25 * last, 2e-3, 2.5e-2));
-  state.ResumeTiming();
+  if (state) state->ResumeTiming();
   const auto t0 = clock_type::now();
   eval();
   const double dt = std::chrono::duration<double>(clock_type::now() - t0).count();
-  state.PauseTiming();
+  if (state) state->PauseTiming();
   benchmark::ClobberMemory();
   const double after = paired_peak<S>(threads, std::clamp(0.25 * dt, 2e-3, 2.5e-2));
-  state.ResumeTiming();
+  if (state) state->ResumeTiming();
   last = dt;
   return dt * 0.5 * (before + after) / (double(threads) * per_core_peak<S>());
 }
@@ -187,9 +192,9 @@ void direct_eval(field<S>& f, int threads, bool grad) {
 
 /// Normalized direct time at N for (S, threads): measured in this run at N, or extrapolated as
 /// N^2 from the largest measured N below it; measured here (3 evaluations at min(N, 2^14)) if
-/// this run has none.
+/// this run has none (after the caller's timing loop: not paused, not part of its time).
 template <class S>
-double direct_time_at(benchmark::State& state, std::size_t n, int threads) {
+double direct_time_at(std::size_t n, int threads) {
   auto& m = direct_times();
   const int p = int(sizeof(S));
   if (auto it = m.find({p, threads, n}); it != m.end()) return it->second;
@@ -205,7 +210,7 @@ double direct_time_at(benchmark::State& state, std::size_t n, int threads) {
     direct_eval(f, threads, true);
     for (int r = 0; r < 3; ++r)
       ts.push_back(timed<S>(
-          state, [&] { direct_eval(f, threads, true); }, threads, last));
+          nullptr, [&] { direct_eval(f, threads, true); }, threads, last));
     m[{p, threads, n0}] = median(ts);
   }
   const double r = double(n) / double(n0);
@@ -223,7 +228,7 @@ void bm_direct(benchmark::State& state, int threads) {
   double last = 0.05;
   for (auto _ : state)
     ts.push_back(timed<S>(
-        state, [&] { direct_eval(f, threads, true); }, threads, last));
+        &state, [&] { direct_eval(f, threads, true); }, threads, last));
   const double t = median(ts);
   direct_times()[{int(sizeof(S)), threads, n}] = t;
   state.counters["time_normalized_s"] = t;
@@ -231,27 +236,34 @@ void bm_direct(benchmark::State& state, int threads) {
 }
 
 /// Tree evaluation of f (self, gradient) with parameters p; counters against the direct sum.
+/// (local: the header's treecode compiled in this binary, detail::induce_tree_local, instead of
+/// the public induce_tree, which is the precompiled one chosen at run time when this benchmark
+/// links azimuth::compiled.)
 template <class S>
 void bm_tree_field(benchmark::State& state, field<S>& f, int threads, const tree_params& p,
-                   bool speedup) {
+                   bool speedup, bool local = false) {
   const std::size_t n = f.size();
   tree_workspace<S> ws;
   induction_options opt;
   opt.self = true;
   opt.threads = threads;
   auto eval = [&] {
-    induce_tree<kernel_t, S, S>(f.sources(), f.targets(), f.outputs(true), opt, p, ws);
+    if (local)
+      detail::induce_tree_local<kernel_t, S, S, default_simd_tuning>(f.sources(), f.targets(),
+                                                                     f.outputs(true), opt, p, ws);
+    else
+      induce_tree<kernel_t, S, S>(f.sources(), f.targets(), f.outputs(true), opt, p, ws);
   };
   eval();  // the workspace is kept between calls in use: its allocation is not timed
   std::vector<double> ts;
   double last = 0.05;
-  for (auto _ : state) ts.push_back(timed<S>(state, eval, threads, last));
+  for (auto _ : state) ts.push_back(timed<S>(&state, eval, threads, last));
   const double t = median(ts);
   const reference ref = make_reference<S>(f, nullptr);
   const auto& st = ws.stats;
   state.counters["rel_rms_error"] = rel_rms(f.out, n, ref, 0, 3);
   state.counters["rel_rms_error_gradient"] = rel_rms(f.out, n, ref, 3, 12);
-  if (speedup) state.counters["speedup_vs_direct"] = direct_time_at<S>(state, n, threads) / t;
+  if (speedup) state.counters["speedup_vs_direct"] = direct_time_at<S>(n, threads) / t;
   state.counters["theta"] = p.theta;
   state.counters["order"] = p.order;
   state.counters["leaf_size"] = double(p.leaf_size);
@@ -264,9 +276,9 @@ void bm_tree_field(benchmark::State& state, field<S>& f, int threads, const tree
 }
 
 template <class S>
-void bm_tree(benchmark::State& state, int threads) {
+void bm_tree(benchmark::State& state, int threads, bool local) {
   field<S> f(std::size_t(state.range(0)), default_core_over_spacing, 42);
-  bm_tree_field(state, f, threads, tree_params{}, true);
+  bm_tree_field(state, f, threads, tree_params{}, !local, local);
 }
 
 void bm_sweep(benchmark::State& state, std::size_t n, int order, double theta,
@@ -308,8 +320,8 @@ void bm_crossover(benchmark::State& state, int threads) {
       std::vector<double> tt, td;
       double lt = 0.01, ld = 0.01;
       for (int r = 0; r < 5; ++r) {
-        tt.push_back(timed<S>(state, tree, threads, lt));
-        td.push_back(timed<S>(state, direct, threads, ld));
+        tt.push_back(timed<S>(&state, tree, threads, lt));
+        td.push_back(timed<S>(&state, direct, threads, ld));
       }
       const double ratio = median(td) / median(tt);  // > 1: the tree wins
       if (ratio >= 1) {
@@ -354,8 +366,8 @@ void bm_crossover_targets(benchmark::State& state, std::size_t n) {
       std::vector<double> tt, td;
       double lt = 0.01, ld = 0.01;
       for (int r = 0; r < 5; ++r) {
-        tt.push_back(timed<float>(state, tree, threads, lt));
-        td.push_back(timed<float>(state, direct, threads, ld));
+        tt.push_back(timed<float>(&state, tree, threads, lt));
+        td.push_back(timed<float>(&state, direct, threads, ld));
       }
       const double ratio = median(td) / median(tt);
       if (ratio >= 1) {
@@ -390,7 +402,7 @@ void bm_anchor(benchmark::State& state, std::size_t n) {
   eval();
   std::vector<double> ts;
   double last = 0.5;
-  for (auto _ : state) ts.push_back(timed<float>(state, eval, 2, last));
+  for (auto _ : state) ts.push_back(timed<float>(&state, eval, 2, last));
   // reference: the direct sum of the same kernel in double on the sampled targets
   const std::size_t m = samples;
   std::vector<double> X(src.x.begin(), src.x.end()), Y(src.y.begin(), src.y.end()),
@@ -437,10 +449,20 @@ void register_precision() {
   for (int t : thread_counts) {
     const std::string name =
         std::string("tree/velocity_gradient/") + prec<S>() + "/threads:" + std::to_string(t);
-    benchmark::RegisterBenchmark(name.c_str(), [t](benchmark::State& s) { bm_tree<S>(s, t); })
+    benchmark::RegisterBenchmark(name.c_str(),
+                                 [t](benchmark::State& s) { bm_tree<S>(s, t, false); })
         ->Unit(benchmark::kMillisecond)
         ->RangeMultiplier(2)
         ->Range(1 << 12, 1 << 20);
+    // the header's treecode compiled in this binary (a -march=native build: the native figure
+    // that the precompiled variants of a default build are compared with)
+    const std::string local =
+        std::string("tree_local/velocity_gradient/") + prec<S>() + "/threads:" + std::to_string(t);
+    benchmark::RegisterBenchmark(local.c_str(),
+                                 [t](benchmark::State& s) { bm_tree<S>(s, t, true); })
+        ->Unit(benchmark::kMillisecond)
+        ->RangeMultiplier(2)
+        ->Range(1 << 16, 1 << 18);
   }
 }
 
@@ -514,11 +536,10 @@ int main(int argc, char** argv) {
     }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  char line[160];
-  std::snprintf(line, sizeof line, "per-core FMA peak: float %.1f GFLOP/s, double %.1f GFLOP/s",
-                per_core_peak<float>() * 1e-9, per_core_peak<double>() * 1e-9);
-  std::fprintf(stderr, "%s\n", line);
-  benchmark::AddCustomContext("per_core_fma_peak", line);
+  const std::string peaks = peak_summary(), kernels = kernel_summary();
+  std::fprintf(stderr, "%s\n%s\n", peaks.c_str(), kernels.c_str());
+  benchmark::AddCustomContext("per_core_fma_peak", peaks);
+  benchmark::AddCustomContext("kernels", kernels);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;
