@@ -116,9 +116,16 @@ if(AZIMUTH_COMPILED)
   set(azimuth_dispatch_isas)
   if(AZIMUTH_DISPATCH)
     include(CheckCXXCompilerFlag)
+    # GNU ld (ld.bfd: lld, which CMake may pick with clang, has no --force-group-allocation)
+    find_program(AZIMUTH_LD NAMES ld.bfd ld)
     find_program(AZIMUTH_OBJCOPY NAMES objcopy ${CMAKE_OBJCOPY})
-    if(NOT CMAKE_LINKER OR NOT AZIMUTH_OBJCOPY)
-      message(FATAL_ERROR "AZIMUTH_DISPATCH needs GNU ld and objcopy (binutils), or -DAZIMUTH_DISPATCH=OFF")
+    set(azimuth_ld_help "")
+    if(AZIMUTH_LD)
+      execute_process(COMMAND ${AZIMUTH_LD} --help OUTPUT_VARIABLE azimuth_ld_help ERROR_QUIET)
+    endif()
+    if(NOT azimuth_ld_help MATCHES "--force-group-allocation" OR NOT AZIMUTH_OBJCOPY)
+      message(FATAL_ERROR "AZIMUTH_DISPATCH needs GNU ld (with --force-group-allocation) and "
+                          "objcopy (binutils), or -DAZIMUTH_DISPATCH=OFF")
     endif()
     set(azimuth_isa_flags_baseline "")
     set(azimuth_isa_flags_avx2 -mavx2 -mfma)
@@ -155,7 +162,7 @@ if(AZIMUTH_COMPILED)
       endif()
       set(obj ${PROJECT_BINARY_DIR}/azimuth_vpm_${isa}.o)
       add_custom_command(OUTPUT ${obj}
-        COMMAND ${CMAKE_LINKER} -r -d --force-group-allocation -o ${obj} $<TARGET_OBJECTS:${lib}>
+        COMMAND ${AZIMUTH_LD} -r -d --force-group-allocation -o ${obj} $<TARGET_OBJECTS:${lib}>
         COMMAND ${AZIMUTH_OBJCOPY} --keep-global-symbol=azimuth_vpm_variant_${isa} ${obj}
         DEPENDS ${lib} $<TARGET_OBJECTS:${lib}>
         COMMAND_EXPAND_LISTS VERBATIM

@@ -6,7 +6,8 @@ set(azimuth_sanitized_build OFF)
 set(azimuth_test_args)
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
   set(azimuth_sanitized_build ON)
-  set(azimuth_test_args "~[long]")  # Catch2 test spec: every case not tagged [long]
+  # Catch2 test spec: every case not tagged [long] (nor hidden: an exclusion alone selects them)
+  set(azimuth_test_args "~[long]~[.]")
 endif()
 
 add_library(azimuth_catch_main OBJECT catch_main.cpp)

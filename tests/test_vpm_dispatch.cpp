@@ -83,13 +83,8 @@ output<double> reference(const buffers<double>& src, const buffers<double>& tgt,
   return r;
 }
 
-/// The kernels of kernels.hpp; under the sanitizers (where the memory accesses do not depend on
-/// the kernel's formula) the library's default and the Gaussian (its own SIMD branches).
-#if AZIMUTH_ASAN
-#define AZIMUTH_DISPATCH_TEST_KERNELS winckelmans_leonard, gaussian
-#else
+/// The kernels of kernels.hpp: all of them are precompiled, in every build (the sanitizers' too).
 #define AZIMUTH_DISPATCH_TEST_KERNELS singular, rosenhead_moore, winckelmans_leonard, gaussian
-#endif
 
 }  // namespace
 
@@ -257,17 +252,19 @@ TEST_CASE("each instruction set can be selected in one process", "[dispatch]") {
   induction_options opt;
   opt.self = true;
   const output<double> ref = reference<gaussian>(sd, sd, true, opt);
+  instruction_set current = initial;
   for (instruction_set s : all_sets) {
     INFO("instruction set " << instruction_set_name(s));
     if (!is_built(s)) {
       REQUIRE_THROWS_WITH(select_instruction_set(s), Contains("was not built"));
-      CHECK(active_instruction_set() == initial);  // unchanged
+      CHECK(active_instruction_set() == current);  // unchanged
     } else if (!cpu_supports(s)) {
       REQUIRE_THROWS_AS(select_instruction_set(s), azimuth::parameter_error);
       REQUIRE_THROWS_WITH(select_instruction_set(s), Contains("this CPU lacks"));
-      CHECK(active_instruction_set() == initial);
+      CHECK(active_instruction_set() == current);
     } else {
       select_instruction_set(s);
+      current = s;
       CHECK(active_instruction_set() == s);
       CHECK(std::string(active_architecture()) == expected_architecture(s));
       output<float> d(f.size(), true), t(f.size(), true);

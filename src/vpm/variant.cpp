@@ -14,14 +14,13 @@ namespace vd = azimuth::detail::vpm_dispatch;
 using azimuth::vpm::instruction_set;
 using azimuth::vpm::simd_arch;
 
-constexpr instruction_set baseline = instruction_set::baseline, avx2 = instruction_set::avx2,
-                          avx512 = instruction_set::avx512;
-constexpr instruction_set variant_isa = AZIMUTH_VPM_VARIANT;
+constexpr instruction_set variant_isa = instruction_set::AZIMUTH_VPM_VARIANT;
 
 // The -m flags of CMakeLists.txt must give the architecture the dispatcher checks the CPU for.
-static_assert(variant_isa != avx2 || std::is_same_v<simd_arch, xsimd::fma3<xsimd::avx2>>,
+static_assert(variant_isa != instruction_set::avx2 ||
+                  std::is_same_v<simd_arch, xsimd::fma3<xsimd::avx2>>,
               "the avx2 variant must be compiled for xsimd::fma3<avx2> (-mavx2 -mfma)");
-static_assert(variant_isa != avx512 || std::is_same_v<simd_arch, xsimd::avx512bw>,
+static_assert(variant_isa != instruction_set::avx512 || std::is_same_v<simd_arch, xsimd::avx512bw>,
               "the avx512 variant must be compiled for xsimd::avx512bw (-mavx512f -mavx512cd "
               "-mavx512dq -mavx512bw -mavx512vl)");
 

@@ -1,7 +1,8 @@
 # Packaging tests: (1) install azimuth into the build tree and build a consumer project with
 # find_package(azimuth CONFIG): azimuth::azimuth without OpenMP (no -fopenmp, no OpenMP looked
-# for); (2) the openmp component and azimuth::openmp; (3) build the consumer with
-# add_subdirectory(azimuth), which must not pull in azimuth's tests, examples or benchmarks.
+# for); (2) the openmp component and azimuth::openmp; (3) the compiled component and
+# azimuth::compiled; (4) build the consumer with add_subdirectory(azimuth), which must not pull in
+# azimuth's tests, examples or benchmarks.
 set(prefix ${CMAKE_CURRENT_BINARY_DIR}/install)
 add_test(NAME packaging_install
          COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${prefix})
@@ -33,6 +34,26 @@ if(OpenMP_CXX_FOUND)
                                    -DCONSUMER_OPENMP=ON -DCMAKE_BUILD_TYPE=Release
                    --test-command consumer)
   set_tests_properties(packaging_find_package_openmp PROPERTIES FIXTURES_REQUIRED azimuth_installed)
+endif()
+
+# (3) the compiled component: azimuth::compiled, its precompiled particle kernels through the
+# run-time dispatch (once with the automatic choice, once forced to the baseline)
+if(azimuth_compiled_built AND azimuth_dispatch_built)
+  add_test(NAME packaging_find_package_compiled
+           COMMAND ${CMAKE_CTEST_COMMAND}
+                   --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                                    ${CMAKE_CURRENT_BINARY_DIR}/consumer_find_package_compiled
+                   --build-generator ${CMAKE_GENERATOR}
+                   --build-options -DCMAKE_PREFIX_PATH=${prefix} -DCONSUMER_MODE=find_package
+                                   -DCONSUMER_COMPILED=ON -DCMAKE_BUILD_TYPE=Release
+                   --test-command consumer)
+  set_tests_properties(packaging_find_package_compiled PROPERTIES
+                       FIXTURES_REQUIRED azimuth_installed FIXTURES_SETUP azimuth_compiled_consumer)
+  add_test(NAME packaging_compiled_baseline
+           COMMAND ${CMAKE_CURRENT_BINARY_DIR}/consumer_find_package_compiled/consumer baseline)
+  set_tests_properties(packaging_compiled_baseline PROPERTIES
+                       FIXTURES_REQUIRED azimuth_compiled_consumer
+                       ENVIRONMENT AZIMUTH_VPM_ISA=baseline)
 endif()
 
 add_test(NAME packaging_add_subdirectory

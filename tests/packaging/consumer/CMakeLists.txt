@@ -1,13 +1,18 @@
 # A research code that uses azimuth: either installed (find_package) or vendored (add_subdirectory).
 # CONSUMER_OPENMP=OFF: links azimuth::azimuth, which must not bring OpenMP (no -fopenmp, no
 # find_dependency(OpenMP)); ON: asks for the openmp component and links azimuth::openmp.
+# CONSUMER_COMPILED=ON: asks for the compiled component and links azimuth::compiled (the
+# precompiled particle kernels, chosen at run time) instead.
 cmake_minimum_required(VERSION 3.25)
 project(azimuth_consumer LANGUAGES CXX)
 
 set(CONSUMER_MODE "find_package" CACHE STRING "find_package or add_subdirectory")
 option(CONSUMER_OPENMP "link azimuth::openmp (the openmp component)" OFF)
+option(CONSUMER_COMPILED "link azimuth::compiled (the compiled component)" OFF)
 if(CONSUMER_MODE STREQUAL "find_package")
-  if(CONSUMER_OPENMP)
+  if(CONSUMER_COMPILED)
+    find_package(azimuth 0.1 CONFIG REQUIRED COMPONENTS compiled)
+  elseif(CONSUMER_OPENMP)
     find_package(azimuth 0.1 CONFIG REQUIRED COMPONENTS openmp)
   else()
     find_package(azimuth 0.1 CONFIG REQUIRED)
@@ -33,7 +38,10 @@ if("${azimuth_libs};${azimuth_opts}" MATCHES "OpenMP|openmp")
   message(FATAL_ERROR "azimuth::azimuth imposes OpenMP on its consumers: ${azimuth_libs} ${azimuth_opts}")
 endif()
 
-if(CONSUMER_OPENMP)
+if(CONSUMER_COMPILED)
+  add_executable(consumer compiled.cpp)
+  target_link_libraries(consumer PRIVATE azimuth::compiled)
+elseif(CONSUMER_OPENMP)
   add_executable(consumer openmp.cpp)
   target_link_libraries(consumer PRIVATE azimuth::openmp)
 else()
