@@ -136,6 +136,15 @@ if(TARGET test_vpm_dispatch)
   endforeach()
   add_test(NAME test_vpm_dispatch_bad_env COMMAND test_vpm_dispatch "[bad-env]")
   set_tests_properties(test_vpm_dispatch_bad_env PROPERTIES ENVIRONMENT AZIMUTH_VPM_ISA=nonsense)
+  # each variant's object exports its entry alone and has no static constructors
+  find_program(AZIMUTH_NM NAMES nm ${CMAKE_NM})
+  find_program(AZIMUTH_READELF NAMES readelf ${CMAKE_READELF})
+  if(AZIMUTH_NM AND AZIMUTH_READELF)
+    add_test(NAME test_vpm_variant_objects
+             COMMAND ${CMAKE_COMMAND} -DNM=${AZIMUTH_NM} -DREADELF=${AZIMUTH_READELF}
+                     "-DOBJECTS=${azimuth_dispatch_objects}" "-DISAS=${azimuth_dispatch_isas}"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_variant_objects.cmake)
+  endif()
 endif()
 
 # test_vpm_isa links a baseline and an AVX2 translation unit of the same kernel headers
