@@ -285,6 +285,25 @@ TEST_CASE("each instruction set can be selected in one process", "[dispatch]") {
   CHECK(active_instruction_set() == initial);
 }
 
+TEST_CASE("an error inside a precompiled variant reaches the caller as its type", "[dispatch]") {
+  // induce_tree validates its parameters before the call; the variant validates them again, so
+  // its own entry called with an invalid order throws from inside the variant's object (whose
+  // type information is a local copy: the catch must still match the type)
+  const field f = random_field(200, 1.0, 7);
+  const buffers<float> sf(f);
+  output<float> o(f.size(), false);
+  tree_params p;
+  p.order = 1;
+  tree_workspace<float> ws;
+  const auto& entries = azimuth::detail::vpm_dispatch::active_variant().entries<float>(
+      azimuth::detail::vpm_dispatch::shipped_kernel_index<winckelmans_leonard>);
+  auto call = [&] {
+    entries.tree(sf.src(), sf.tgt(), o.view(), induction_options{}, p, ws.dispatched, ws.stats);
+  };
+  REQUIRE_THROWS_AS(call(), azimuth::parameter_error);
+  REQUIRE_THROWS_WITH(call(), Contains("tree_params.order"));
+}
+
 TEST_CASE("instruction set names", "[dispatch]") {
   for (instruction_set s : all_sets) CHECK(parse_instruction_set(instruction_set_name(s)) == s);
   REQUIRE_THROWS_AS(parse_instruction_set("avx512f"), azimuth::parameter_error);
