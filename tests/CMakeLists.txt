@@ -136,6 +136,26 @@ if(TARGET test_vpm_dispatch)
   endforeach()
   add_test(NAME test_vpm_dispatch_bad_env COMMAND test_vpm_dispatch "[bad-env]")
   set_tests_properties(test_vpm_dispatch_bad_env PROPERTIES ENVIRONMENT AZIMUTH_VPM_ISA=nonsense)
+  # On emulated CPUs without AVX-512 (Haswell) and without AVX2 (Nehalem), where qemu-x86_64
+  # (Debian qemu-user, optional) is installed: the automatic choice, the errors of the sets the
+  # CPU lacks, and the kernels of the others in the same binary, with no AVX-512 instruction
+  # reached (not under the sanitizers, whose shadow memory qemu-user does not map).
+  find_program(AZIMUTH_QEMU qemu-x86_64)
+  if(AZIMUTH_QEMU AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$"
+     AND NOT azimuth_sanitized_build)
+    foreach(cpu Haswell:avx2 Nehalem:baseline)
+      string(REPLACE ":" ";" cpu_isa ${cpu})
+      list(GET cpu_isa 0 model)
+      list(GET cpu_isa 1 expected)
+      if(NOT expected IN_LIST azimuth_dispatch_isas)
+        set(expected baseline)
+      endif()
+      add_test(NAME test_vpm_dispatch_qemu_${model}
+               COMMAND ${AZIMUTH_QEMU} -cpu ${model} $<TARGET_FILE:test_vpm_dispatch> "[cpu]")
+      set_tests_properties(test_vpm_dispatch_qemu_${model} PROPERTIES
+                           ENVIRONMENT AZIMUTH_TEST_EXPECTED_ISA=${expected})
+    endforeach()
+  endif()
   # each variant's object exports its entry alone and has no static constructors
   find_program(AZIMUTH_NM NAMES nm ${CMAKE_NM})
   find_program(AZIMUTH_READELF NAMES readelf ${CMAKE_READELF})

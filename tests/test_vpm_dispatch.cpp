@@ -4,8 +4,9 @@
 // the evaluators on top of it, the choice of the instruction set, its override and its errors.
 //
 // ctest runs this file once per instruction set built (AZIMUTH_VPM_ISA=baseline|avx2|avx512,
-// through tests/isa_gate.cpp: a skip on a CPU without it), once with the automatic choice, and
-// once with an invalid AZIMUTH_VPM_ISA (the hidden case [bad-env]).
+// through tests/isa_gate.cpp: a skip on a CPU without it), once with the automatic choice, once
+// with an invalid AZIMUTH_VPM_ISA (the hidden case [bad-env]) and, where qemu-x86_64 is installed,
+// the cases [cpu] on emulated CPUs without AVX-512 and without AVX2.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -88,7 +89,7 @@ output<double> reference(const buffers<double>& src, const buffers<double>& tgt,
 
 }  // namespace
 
-TEST_CASE("the dispatcher runs a built instruction set this CPU supports", "[dispatch]") {
+TEST_CASE("the dispatcher runs a built instruction set this CPU supports", "[dispatch][cpu]") {
   const std::vector<instruction_set> built = built_instruction_sets();
   REQUIRE(!built.empty());
   CHECK(built.front() == instruction_set::baseline);
@@ -98,6 +99,9 @@ TEST_CASE("the dispatcher runs a built instruction set this CPU supports", "[dis
   CHECK(is_built(active));
   CHECK(cpu_supports(active));
   CHECK(std::string(active_architecture()) == expected_architecture(active));
+  // what the ctest that runs this knows of the CPU (the emulated ones: tests/CMakeLists.txt)
+  if (const char* e = std::getenv("AZIMUTH_TEST_EXPECTED_ISA"))
+    CHECK(active == parse_instruction_set(e));
   const char* env = std::getenv("AZIMUTH_VPM_ISA");
   if (env && *env) {
     CHECK(active == parse_instruction_set(env));  // the override
@@ -244,7 +248,7 @@ TEST_CASE("kernels, outputs and tunings that are not precompiled compile in the 
   CHECK(max_error(c, ref, 0, 3) < 1e-5);
 }
 
-TEST_CASE("each instruction set can be selected in one process", "[dispatch]") {
+TEST_CASE("each instruction set can be selected in one process", "[dispatch][cpu]") {
   const instruction_set initial = active_instruction_set();
   const field f = random_field(sized(900), 1.0, 4).rounded<float>();
   const buffers<float> sf(f);
