@@ -163,6 +163,7 @@ if(TARGET test_vpm_dispatch)
     add_test(NAME test_vpm_variant_objects
              COMMAND ${CMAKE_COMMAND} -DNM=${AZIMUTH_NM} -DREADELF=${AZIMUTH_READELF}
                      "-DOBJECTS=${azimuth_dispatch_objects}" "-DISAS=${azimuth_dispatch_isas}"
+                     -DSANITIZED=${azimuth_sanitized_build}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_variant_objects.cmake)
   endif()
 endif()

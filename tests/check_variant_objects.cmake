@@ -2,7 +2,8 @@
 # relocatable object whose only global symbol is its entry, azimuth_vpm_variant_<isa>, and which
 # runs nothing at load time (no static constructors): no inline function compiled for one
 # instruction set can serve another, and a variant the CPU lacks is never entered.
-# -DNM=... -DREADELF=... -DOBJECTS=<a.o;b.o> -DISAS=<baseline;avx2>
+# -DNM=... -DREADELF=... -DOBJECTS=<a.o;b.o> -DISAS=<baseline;avx2> [-DSANITIZED=ON: the
+# sanitizers' own module constructors (registration of instrumented globals) are allowed]
 list(LENGTH OBJECTS n)
 math(EXPR last "${n} - 1")
 foreach(i RANGE ${last})
@@ -18,7 +19,7 @@ foreach(i RANGE ${last})
     message(FATAL_ERROR "${obj}: expected one global symbol, azimuth_vpm_variant_${isa}; got:\n${syms}")
   endif()
   execute_process(COMMAND ${READELF} -SW ${obj} OUTPUT_VARIABLE sections RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0 OR sections MATCHES "init_array|\\.ctors")
+  if(NOT rc EQUAL 0 OR (NOT SANITIZED AND sections MATCHES "init_array|\\.ctors"))
     message(FATAL_ERROR "${obj}: static constructors (init_array / ctors sections)")
   endif()
   message(STATUS "${obj}: one global symbol (azimuth_vpm_variant_${isa}), no constructors")
