@@ -6,7 +6,8 @@ set(azimuth_sanitized_build OFF)
 set(azimuth_test_args)
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
   set(azimuth_sanitized_build ON)
-  set(azimuth_test_args "~[long]")  # Catch2 test spec: every case not tagged [long]
+  # Catch2 test spec: every case not tagged [long] (nor hidden: an exclusion alone selects them)
+  set(azimuth_test_args "~[long]~[.]")
 endif()
 
 add_library(azimuth_catch_main OBJECT catch_main.cpp)
@@ -20,9 +21,17 @@ target_compile_options(azimuth_catch_main PRIVATE -O1
 file(GLOB azimuth_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 # *_tu.cpp: extra translation units of a test (not tests of their own)
 list(FILTER azimuth_test_sources EXCLUDE REGEX "_tu\\.cpp$")
-# What every test gets: the libraries, warnings, -O1 in Release, the data directories.
+# Tests of the header-only path of the particle kernels: they compile the kernels themselves
+# and do not link azimuth::compiled (whose precompiled variants test_vpm_dispatch tests).
+set(azimuth_header_only_tests test_vpm_kernels test_vpm_isa)
+# What every test gets: the libraries (azimuth::compiled: the beam compiled once and, with
+# AZIMUTH_DISPATCH, the precompiled particle kernels), warnings, -O1 in Release, the data
+# directories.
 function(azimuth_test_setup target)
-  target_link_libraries(${target} PRIVATE azimuth::openmp azimuth_examples_common azimuth::beam
+  if(NOT target IN_LIST azimuth_header_only_tests)
+    target_link_libraries(${target} PRIVATE azimuth::beam)
+  endif()
+  target_link_libraries(${target} PRIVATE azimuth::openmp azimuth_examples_common
                                           azimuth_warnings azimuth_catch_main Catch2::Catch2)
   # -O1 in Release: 40 % less compile time than -O3 and 20 % less than -O2 (scripts/test builds
   # every test twice; docs/building.md); the drivers and benchmarks keep -O3.
@@ -82,6 +91,9 @@ foreach(src IN LISTS azimuth_test_sources)
   if(name MATCHES "^test_rotor_case" OR NOT azimuth_beam_case EQUAL -1)
     set(azimuth_needs_toml ON)
   endif()
+  if(name STREQUAL "test_vpm_dispatch" AND NOT azimuth_dispatch_built)
+    continue()  # the precompiled kernels are not built (AZIMUTH_COMPILED or AZIMUTH_DISPATCH off)
+  endif()
   if(azimuth_needs_toml AND NOT tomlplusplus_FOUND)
     message(STATUS "azimuth: toml++ not found, ${name} is not built")
     continue()
@@ -93,13 +105,70 @@ foreach(src IN LISTS azimuth_test_sources)
   azimuth_test_setup(${name})
   if(azimuth_needs_toml)
     target_link_libraries(${name} PRIVATE tomlplusplus::tomlplusplus)
-  elseif(AZIMUTH_TEST_PCH AND NOT name STREQUAL "test_vpm_isa")
+  elseif(AZIMUTH_TEST_PCH AND NOT name IN_LIST azimuth_header_only_tests)
     target_precompile_headers(${name} REUSE_FROM azimuth_test_pch)
   endif()
   # [long] test cases (Catch2 tag) take tens of seconds under the sanitizers and repeat code paths
   # that a shorter case of the same file runs there: the sanitizer build leaves them out.
-  add_test(NAME ${name} COMMAND ${name} ${azimuth_test_args})
+  if(name STREQUAL "test_vpm_isa")
+    # the AVX2 unit's kernels run in their own case, through isa_gate (below)
+    add_test(NAME ${name} COMMAND ${name} "~[avx2]")  # (it has no [long] cases)
+  else()
+    add_test(NAME ${name} COMMAND ${name} ${azimuth_test_args})
+  endif()
 endforeach()
+
+# isa_gate <isa> <program> [args]: runs the program on a CPU with the instruction set, else exits
+# 77, which the tests below declare as their skip code (ctest prints "Skipped").
+add_executable(isa_gate ${CMAKE_CURRENT_SOURCE_DIR}/isa_gate.cpp)
+target_link_libraries(isa_gate PRIVATE azimuth_warnings)
+# azimuth_gated_test(<name> <isa> <test target> [args...]): ctest <name> runs the target through
+# isa_gate, with AZIMUTH_VPM_ISA=<isa> in its environment.
+function(azimuth_gated_test name isa target)
+  add_test(NAME ${name} COMMAND isa_gate ${isa} $<TARGET_FILE:${target}> ${ARGN})
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT AZIMUTH_VPM_ISA=${isa})
+endfunction()
+
+# The precompiled kernels of azimuth::compiled: test_vpm_dispatch with the automatic choice (above),
+# then forced to each instruction set built (AZIMUTH_VPM_ISA; skipped on a CPU without it), and
+# with an invalid AZIMUTH_VPM_ISA.
+if(TARGET test_vpm_dispatch)
+  foreach(isa IN LISTS azimuth_dispatch_isas)
+    azimuth_gated_test(test_vpm_dispatch_${isa} ${isa} test_vpm_dispatch ${azimuth_test_args})
+  endforeach()
+  add_test(NAME test_vpm_dispatch_bad_env COMMAND test_vpm_dispatch "[bad-env]")
+  set_tests_properties(test_vpm_dispatch_bad_env PROPERTIES ENVIRONMENT AZIMUTH_VPM_ISA=nonsense)
+  # On emulated CPUs without AVX-512 (Haswell) and without AVX2 (Nehalem), where qemu-x86_64
+  # (Debian qemu-user, optional) is installed: the automatic choice, the errors of the sets the
+  # CPU lacks, and the kernels of the others in the same binary, with no AVX-512 instruction
+  # reached (not under the sanitizers, whose shadow memory qemu-user does not map).
+  find_program(AZIMUTH_QEMU qemu-x86_64)
+  if(AZIMUTH_QEMU AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$"
+     AND NOT azimuth_sanitized_build)
+    foreach(cpu Haswell:avx2 Nehalem:baseline)
+      string(REPLACE ":" ";" cpu_isa ${cpu})
+      list(GET cpu_isa 0 model)
+      list(GET cpu_isa 1 expected)
+      if(NOT expected IN_LIST azimuth_dispatch_isas)
+        set(expected baseline)
+      endif()
+      add_test(NAME test_vpm_dispatch_qemu_${model}
+               COMMAND ${AZIMUTH_QEMU} -cpu ${model} $<TARGET_FILE:test_vpm_dispatch> "[cpu]")
+      set_tests_properties(test_vpm_dispatch_qemu_${model} PROPERTIES
+                           ENVIRONMENT AZIMUTH_TEST_EXPECTED_ISA=${expected})
+    endforeach()
+  endif()
+  # each variant's object exports its entry alone and has no static constructors
+  find_program(AZIMUTH_NM NAMES nm ${CMAKE_NM})
+  find_program(AZIMUTH_READELF NAMES readelf ${CMAKE_READELF})
+  if(AZIMUTH_NM AND AZIMUTH_READELF)
+    add_test(NAME test_vpm_variant_objects
+             COMMAND ${CMAKE_COMMAND} -DNM=${AZIMUTH_NM} -DREADELF=${AZIMUTH_READELF}
+                     "-DOBJECTS=${azimuth_dispatch_objects}" "-DISAS=${azimuth_dispatch_isas}"
+                     -DSANITIZED=${azimuth_sanitized_build}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_variant_objects.cmake)
+  endif()
+endif()
 
 # test_vpm_isa links a baseline and an AVX2 translation unit of the same kernel headers
 if(azimuth_has_avx2)
@@ -107,11 +176,12 @@ if(azimuth_has_avx2)
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_vpm_isa_avx2_tu.cpp
                               PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
   target_compile_definitions(test_vpm_isa PRIVATE AZIMUTH_TEST_HAS_AVX2_TU)
+  azimuth_gated_test(test_vpm_isa_avx2 avx2 test_vpm_isa "[avx2]")
 endif()
 
 # The SIMD kernel test again for wider instruction sets (batch width follows the compile target):
-# AVX2 + FMA and AVX-512, where the compiler has the flags; each skips itself at run time on a
-# CPU without the instruction set.
+# AVX2 + FMA and AVX-512, where the compiler has the flags; each runs through isa_gate, so that a
+# CPU without the instruction set reports it as skipped.
 set(azimuth_isa_avx2 -mavx2 -mfma)
 set(azimuth_isa_avx512 -mavx2 -mfma -mavx512f -mavx512cd -mavx512dq -mavx512bw -mavx512vl)
 set(AZIMUTH_TEST_ISA_VARIANTS "avx2;avx512" CACHE STRING
@@ -124,7 +194,7 @@ foreach(isa IN LISTS AZIMUTH_TEST_ISA_VARIANTS)
                                           Catch2::Catch2)
     target_compile_options(${name} PRIVATE ${azimuth_isa_${isa}} $<$<CONFIG:Release>:-O1>)
     target_compile_definitions(${name} PRIVATE AZIMUTH_TEST_ISA_VARIANT)
-    add_test(NAME ${name} COMMAND ${name})
+    azimuth_gated_test(${name} ${isa} ${name})
   endif()
 endforeach()
 
