@@ -72,7 +72,9 @@ target_link_libraries(azimuth_examples_common INTERFACE azimuth::azimuth)
 # --- azimuth::compiled: the compiled part of the library (optional; installed and exported) -----
 # The headers alone are the library (azimuth::azimuth). azimuth::compiled adds, compiled once:
 #  - the Hodges beam's non-template functions (src/beam/): its users see declarations only
-#    (AZIMUTH_BEAM_SEPARATE_COMPILATION, include/azimuth/blade/hodges_beam/detail/config.hpp);
+#    (AZIMUTH_BEAM_SEPARATE_COMPILATION, include/azimuth/detail/config.hpp);
+#  - the case layer's runner, run_rotor_case with its six solver stacks (src/case/run.cpp,
+#    AZIMUTH_CASE_SEPARATE_COMPILATION);
 #  - with AZIMUTH_DISPATCH, the particle kernels (src/vpm/: the kernels of kernels.hpp, float and
 #    double, velocity and gradient, direct sum and treecode) for the baseline and for each
 #    instruction set of AZIMUTH_DISPATCH_ISAS, chosen at run time by CPUID; its users' calls of
@@ -102,6 +104,8 @@ if(AZIMUTH_COMPILED)
   if(TARGET tomlplusplus::tomlplusplus)
     list(APPEND azimuth_beam_sources src/beam/beam_case.cpp)
   endif()
+  # the case layer's runner (run_rotor_case: the six solver stacks), compiled once
+  list(APPEND azimuth_beam_sources src/case/run.cpp)
   # Eigen's dense EigenSolver alone is 1.8 GB of compiler memory under ASan+UBSan at -O1 with full
   # debug info (scripts/test's sanitizer build is a Debug build): line tables only there.
   set_source_files_properties(src/beam/modal_eigen.cpp PROPERTIES
@@ -192,17 +196,28 @@ if(AZIMUTH_COMPILED)
     if(TARGET tomlplusplus::tomlplusplus)
       target_link_libraries(${lib} PUBLIC tomlplusplus::tomlplusplus)
     endif()
-    target_compile_definitions(${lib} PUBLIC AZIMUTH_BEAM_SEPARATE_COMPILATION)
+    target_compile_definitions(${lib} PUBLIC AZIMUTH_BEAM_SEPARATE_COMPILATION
+                                              AZIMUTH_CASE_SEPARATE_COMPILATION)
     if(azimuth_dispatch_built)
       target_sources(${lib} PRIVATE src/vpm/dispatch.cpp ${azimuth_dispatch_objects})
-      # the users' calls of the shipped kernels go to the precompiled variants
+      # the users' calls of the shipped kernels go to the precompiled variants, and so do the
+      # case runner's (compiled here)
       target_compile_definitions(${lib} INTERFACE AZIMUTH_VPM_DISPATCH)
+      set_property(SOURCE src/case/run.cpp APPEND PROPERTY COMPILE_DEFINITIONS AZIMUTH_VPM_DISPATCH)
       if(OpenMP_CXX_FOUND)
         # the variants' OpenMP runtime (their threads follow the caller: dispatch.hpp)
         target_link_libraries(${lib} PRIVATE $<LINK_ONLY:OpenMP::OpenMP_CXX>)
       endif()
     endif()
   endforeach()
+  if(OpenMP_CXX_FOUND)
+    # the case runner's own parallel parts and the threads it gives the kernels follow _OPENMP
+    separate_arguments(azimuth_openmp_flags UNIX_COMMAND "${OpenMP_CXX_FLAGS}")
+    set_property(SOURCE src/case/run.cpp APPEND PROPERTY COMPILE_OPTIONS ${azimuth_openmp_flags})
+    foreach(lib IN LISTS azimuth_compiled_variants)
+      target_link_libraries(${lib} PRIVATE $<LINK_ONLY:OpenMP::OpenMP_CXX>)
+    endforeach()
+  endif()
   set_target_properties(azimuth_compiled PROPERTIES EXPORT_NAME compiled)
   # x86-64: Eigen's alignment of the library's own build (16 bytes, SSE2) for its users too, so
   # that a user compiled with -mavx or -march=native lays out the beam's fixed-size Eigen members

@@ -26,8 +26,13 @@ harris::test_case point4() {
 
 // Time per step of the frozen-inflow rotor (24 stations, 36 steps per revolution).
 void bm_rigid_drees_step(benchmark::State& st) {
-  const azimuth::airfoil::table foil(azimuth::airfoil::read_cld(AZIMUTH_DATA_DIR "/23573.cld"));
-  auto solver = harris::make_solver<azimuth::wake::drees>(point4(), foil);
+  using namespace azimuth;
+  const airfoil::table foil(airfoil::read_cld(AZIMUTH_DATA_DIR "/23573.cld"));
+  // the harris driver's case of the point (harris::make_case), composed as one solver type
+  const rotor_case k = harris::make_case(point4(), foil);
+  rotor_solver solver(blade::rigid_hinged(*k.blade.rigid()),
+                      wake::frozen<>(k.wake.frozen, k.wake.law()), k.airfoil, integrate::rk4{},
+                      k.blades, k.control, k.flight, k.settings);
   for (int i = 0; i < 360; ++i) solver.step();  // past the start-up transient
   for (auto _ : st) {
     solver.step();

@@ -26,7 +26,7 @@
 #include <unistd.h>
 #include <csignal>
 
-#include "azimuth/detail/sanitizer.hpp"
+#include "azimuth/detail/config.hpp"
 #include "fuzz_target.hpp"
 
 #if AZIMUTH_ASAN || AZIMUTH_UBSAN

@@ -8,7 +8,7 @@
 #include "azimuth/airfoil/airfoil.hpp"
 #include "azimuth/airfoil/table.hpp"
 #include "azimuth/airfoil/thin_airfoil.hpp"
-#include "azimuth/detail/sanitizer.hpp"
+#include "azimuth/detail/config.hpp"
 #include "azimuth_examples/harris_rotor.hpp"
 
 using namespace azimuth;

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "azimuth/detail/sanitizer.hpp"
+#include "azimuth/detail/config.hpp"
 #include "azimuth/airfoil/airfoil.hpp"
 #include "azimuth/analysis/revolution.hpp"
 #include "azimuth/control/trim.hpp"

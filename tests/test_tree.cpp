@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "azimuth/detail/sanitizer.hpp"
+#include "azimuth/detail/config.hpp"
 #include "azimuth/wake/vortex_particles/induction_simd.hpp"
 #include "azimuth/wake/vortex_particles/treecode.hpp"
 #include "vpm_test_fields.hpp"

@@ -5,7 +5,7 @@
 #include <numbers>
 #include <vector>
 
-#include "azimuth/detail/sanitizer.hpp"
+#include "azimuth/detail/config.hpp"
 #include "azimuth/wake/vortex_particles/dynamics.hpp"
 #include "azimuth/wake/vortex_particles/evaluators.hpp"
 #include "azimuth/wake/vortex_particles/particle_field.hpp"

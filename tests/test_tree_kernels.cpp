@@ -8,7 +8,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "azimuth/detail/sanitizer.hpp"
+#include "azimuth/detail/config.hpp"
 #include "azimuth/wake/vortex_particles/induction_simd.hpp"
 #include "azimuth/wake/vortex_particles/treecode.hpp"
 #include "vpm_test_fields.hpp"

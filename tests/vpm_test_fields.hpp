@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "azimuth/detail/sanitizer.hpp"
+#include "azimuth/detail/config.hpp"
 #include "azimuth/wake/vortex_particles/views.hpp"
 
 namespace vpm_test {

@@ -20,6 +20,7 @@
 #include "azimuth/control/trim.hpp"
 #include "azimuth/core/archive.hpp"
 #include "azimuth/core/error.hpp"
+#include "azimuth/detail/config.hpp"
 
 namespace azimuth {
 
@@ -262,11 +263,20 @@ rotor_case_result run_on(Solver& solver, const rotor_case& c, const run_options&
 /// (full_trim, or the march of run_to_periodic with trim_method::march), runs
 /// `o.extra_revolutions` more, checks the result's physics, and writes `o.restart_to`. The
 /// solvers are compiled once per program whatever the observers (they are called through
-/// std::function). Throws parameter_error for invalid parameters, file_error for a bad restart
-/// file, divergence_error when the run blows up.
+/// std::function), and once for all programs with azimuth::compiled
+/// (AZIMUTH_CASE_SEPARATE_COMPILATION, detail/config.hpp). Throws parameter_error for invalid
+/// parameters, file_error for a bad restart file, divergence_error when the run blows up.
+#if AZIMUTH_CASE_DECLARATION_ONLY
+rotor_case_result run_rotor_case(const rotor_case& c, const run_options& o = {});
+#else
+#if defined(AZIMUTH_CASE_IMPLEMENTATION)
+rotor_case_result run_rotor_case(const rotor_case& c, const run_options& o) {
+#else
 inline rotor_case_result run_rotor_case(const rotor_case& c, const run_options& o = {}) {
+#endif
   return with_solver(c, [&](auto& solver) { return detail::run_on(solver, c, o); });
 }
+#endif
 
 /// The same with a revolution observer (a callable taking `const trim_revolution&`).
 template <class OnRevolution>

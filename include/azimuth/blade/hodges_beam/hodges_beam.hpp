@@ -12,7 +12,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "azimuth/blade/hodges_beam/detail/config.hpp"
+#include "azimuth/detail/config.hpp"
 #include "azimuth/blade/hodges_beam/detail/system.hpp"
 #include "azimuth/blade/hodges_beam/model.hpp"
 

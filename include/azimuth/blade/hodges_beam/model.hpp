@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "azimuth/blade/hodges_beam/detail/config.hpp"
+#include "azimuth/detail/config.hpp"
 #include "azimuth/core/error.hpp"
 #include "azimuth/core/types.hpp"
 

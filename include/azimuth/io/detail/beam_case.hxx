@@ -1,6 +1,6 @@
 // Definitions of the beam case reader, runner and CSV writer (toml++). Compiled in every
 // translation unit (header-only), or once (AZIMUTH_BEAM_SEPARATE_COMPILATION,
-// blade/hodges_beam/detail/config.hpp).
+// detail/config.hpp).
 #pragma once
 
 #include <chrono>

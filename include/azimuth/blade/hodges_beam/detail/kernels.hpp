@@ -3,7 +3,7 @@
 
 #include <array>
 
-#include "azimuth/blade/hodges_beam/detail/config.hpp"
+#include "azimuth/detail/config.hpp"
 #include "azimuth/blade/hodges_beam/detail/rotation.hpp"
 #include "azimuth/blade/hodges_beam/model.hpp"
 

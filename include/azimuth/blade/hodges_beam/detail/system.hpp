@@ -8,7 +8,7 @@
 #include <array>
 #include <vector>
 
-#include "azimuth/blade/hodges_beam/detail/config.hpp"
+#include "azimuth/detail/config.hpp"
 #include "azimuth/blade/hodges_beam/detail/kernels.hpp"
 #include "azimuth/blade/hodges_beam/detail/reference_line.hpp"
 

@@ -1,7 +1,7 @@
 // The instruction set of the SIMD particle code as part of its identity (an inline namespace).
 #pragma once
 
-#include "azimuth/detail/sanitizer.hpp"
+#include "azimuth/detail/config.hpp"
 #include "azimuth/detail/simd.hpp"
 
 // Everything that instantiates the SIMD kernel (its drivers, the treecode, the evaluators) is
@@ -97,13 +97,4 @@ using simd_half_arch = simd_arch;
 }  // namespace AZIMUTH_VPM_ISA
 }  // namespace azimuth::vpm
 
-// Forces inlining of the pair loops (GCC gives up on them inside the large driver functions, and
-// a call boundary sends the accumulators through memory). Not under AddressSanitizer: the
-// instrumented, force-inlined copies take minutes to compile and the checks do not need them.
-#if defined(__GNUC__) && !AZIMUTH_ASAN
-#define AZIMUTH_VPM_INLINE [[gnu::always_inline]] inline
-#define AZIMUTH_VPM_LAMBDA_INLINE __attribute__((always_inline))
-#else
-#define AZIMUTH_VPM_INLINE inline
-#define AZIMUTH_VPM_LAMBDA_INLINE
-#endif
+// AZIMUTH_VPM_INLINE, AZIMUTH_VPM_LAMBDA_INLINE: azimuth/detail/config.hpp
