@@ -5,8 +5,17 @@ project(azimuth VERSION 0.1.0 LANGUAGES CXX
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-option(AZIMUTH_BUILD_TESTS "Build the Catch2 tests" ${PROJECT_IS_TOP_LEVEL})
-option(AZIMUTH_BUILD_EXAMPLES "Build the example drivers" ${PROJECT_IS_TOP_LEVEL})
+# AZIMUTH_HEADER_ONLY: configure for a header-only install, which needs no build
+# (`cmake -S . -B build -DAZIMUTH_HEADER_ONLY=ON && cmake --install build --prefix P`, as the
+# README says): no compiled library, no tests, drivers or benchmarks.
+option(AZIMUTH_HEADER_ONLY "Header-only configuration: install without building (no \
+azimuth::compiled, tests, examples or benchmarks)" OFF)
+set(azimuth_build_default ${PROJECT_IS_TOP_LEVEL})
+if(AZIMUTH_HEADER_ONLY)
+  set(azimuth_build_default OFF)
+endif()
+option(AZIMUTH_BUILD_TESTS "Build the Catch2 tests" ${azimuth_build_default})
+option(AZIMUTH_BUILD_EXAMPLES "Build the example drivers" ${azimuth_build_default})
 option(AZIMUTH_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" OFF)
 option(AZIMUTH_BUILD_FUZZ "Build the fuzz targets of the readers (fuzz/, ctest label fuzz)" OFF)
 option(AZIMUTH_WERROR "Treat warnings as errors in azimuth's own targets" OFF)
@@ -83,7 +92,7 @@ target_link_libraries(azimuth_examples_common INTERFACE azimuth::azimuth)
 option(AZIMUTH_COMPILED "Build (and install) the compiled library azimuth::compiled: the Hodges \
 beam's non-template functions and the particle kernels with run-time instruction-set dispatch. \
 OFF: header-only, our tests and drivers then compile everything in their own units"
-       ${PROJECT_IS_TOP_LEVEL})
+       ${azimuth_build_default})
 set(azimuth_dispatch_default OFF)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   set(azimuth_dispatch_default ON)
@@ -285,6 +294,11 @@ install(FILES ${PROJECT_BINARY_DIR}/azimuthConfig.cmake
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/azimuth/data)
 install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/azimuth)
 
+if(AZIMUTH_HEADER_ONLY AND (AZIMUTH_COMPILED OR AZIMUTH_BUILD_TESTS OR AZIMUTH_BUILD_EXAMPLES OR
+                            AZIMUTH_BUILD_BENCH))
+  message(FATAL_ERROR "AZIMUTH_HEADER_ONLY builds nothing: leave AZIMUTH_COMPILED, "
+                      "AZIMUTH_BUILD_TESTS, AZIMUTH_BUILD_EXAMPLES and AZIMUTH_BUILD_BENCH off")
+endif()
 if(AZIMUTH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -56,6 +56,23 @@ if(azimuth_compiled_built AND azimuth_dispatch_built)
                        ENVIRONMENT AZIMUTH_VPM_ISA=baseline)
 endif()
 
+# (5) the README's header-only install command, exactly as written (no build), and a consumer of it
+set(readme_prefix ${CMAKE_CURRENT_BINARY_DIR}/readme_install)
+add_test(NAME packaging_readme_install
+         COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+                 -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${CMAKE_CURRENT_BINARY_DIR}/readme_build
+                 -DPREFIX=${readme_prefix} -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_install.cmake)
+set_tests_properties(packaging_readme_install PROPERTIES FIXTURES_SETUP azimuth_readme_installed)
+add_test(NAME packaging_readme_consumer
+         COMMAND ${CMAKE_CTEST_COMMAND}
+                 --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                                  ${CMAKE_CURRENT_BINARY_DIR}/consumer_readme
+                 --build-generator ${CMAKE_GENERATOR}
+                 --build-options -DCMAKE_PREFIX_PATH=${readme_prefix} -DCONSUMER_MODE=find_package
+                                 -DCMAKE_BUILD_TYPE=Release
+                 --test-command consumer)
+set_tests_properties(packaging_readme_consumer PROPERTIES FIXTURES_REQUIRED azimuth_readme_installed)
+
 add_test(NAME packaging_add_subdirectory
          COMMAND ${CMAKE_CTEST_COMMAND}
                  --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/consumer

@@ -1,0 +1,35 @@
+# ctest packaging_readme_install: runs the README's header-only install command as written (its
+# `cmake ... && cmake --install ...` between backticks on the line that says "header-only"), with
+# the source directory for ".", a scratch build directory for "build-install" and PREFIX for the
+# prefix, then checks that the package config and a header were installed.
+file(READ "${README}" readme)
+string(REGEX MATCH "header-only \\(nothing to build\\): `([^`]*)`" found "${readme}")
+if(NOT found)
+  message(FATAL_ERROR "no header-only install command in ${README}")
+endif()
+set(command "${CMAKE_MATCH_1}")
+message(STATUS "README: ${command}")
+string(REPLACE "-S . " "-S ${SOURCE} " command "${command}")
+string(REPLACE "build-install" "${BUILD}" command "${command}")
+string(REPLACE "PREFIX" "${PREFIX}" command "${command}")
+file(REMOVE_RECURSE "${BUILD}" "${PREFIX}")
+string(REPLACE " && " ";" steps "${command}")
+foreach(step IN LISTS steps)
+  separate_arguments(args UNIX_COMMAND "${step}")
+  list(POP_FRONT args program)
+  if(NOT program STREQUAL "cmake")
+    message(FATAL_ERROR "the README's command runs '${program}', expected cmake")
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                  ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "'${step}' failed (${rc}):\n${out}\n${err}")
+  endif()
+endforeach()
+foreach(f lib/cmake/azimuth/azimuthConfig.cmake include/azimuth/azimuth.hpp
+          share/azimuth/data/23573.cld)
+  if(NOT EXISTS "${PREFIX}/${f}")
+    message(FATAL_ERROR "the README's install did not install ${f}")
+  endif()
+endforeach()
+message(STATUS "installed into ${PREFIX}")
