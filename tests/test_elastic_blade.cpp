@@ -3,6 +3,7 @@
 // against the rigid hinged blades (an independent model: Lagrange's hinge equations, RK4).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "azimuth/airfoil/airfoil.hpp"
@@ -115,4 +116,52 @@ TEST_CASE("Stiff articulated elastic blades reproduce the rigid hinged blades (H
     const auto& tf = e.last().find("tip_flap")->h;
     REQUIRE(std::abs(tf.mean) < 1e-3);
   }
+}
+
+TEST_CASE("Stiff elastic blades with a flap spring and a precone reproduce the rigid blades",
+          "[elastic_blade][harris]") {
+  // The hub's hinge spring, damper and precone act at the beam's hinge as at the rigid blade's:
+  // a flap spring of 0.2 I_beta Omega^2 about a 3 deg precone at collective:4, flown at the
+  // measured collective, stiff beam (x 100) against the rigid blade (within 0.05 deg)
+  const std::string data = AZIMUTH_DATA_DIR;
+  const airfoil::table foil(airfoil::read_cld(data + "/23573.cld"));
+  const auto cases = harris::read_conditions(data + "/harris_conditions.csv");
+  const auto& c = *std::find_if(cases.begin(), cases.end(), [](const auto& x) {
+    return x.sweep == "collective" && x.index == 4;
+  });
+  harris::run_settings rs;
+  rs.stations = 12;
+  rs.trim = false;
+  rs.max_revolutions = 60;
+  harris::run_settings rb = rs;
+  rb.blade = blade_kind::beam;
+  rb.stiffness_scale = 100;
+  rb.elements = 8;
+  const double spring = 0.2 * harris::flap_inertia * harris::omega * harris::omega;
+  rotor_case rigid = harris::make_case(c, foil, rs), beam = harris::make_case(c, foil, rb);
+  for (auto* h : {&rigid.blade.rigid()->flap, &beam.blade.beam()->flap}) {
+    h->spring = spring;
+    h->preset = deg_to_rad(3.0);
+  }
+  const auto free = harris::run_point(harris::make_case(c, foil, rs), c);
+  const auto r = harris::run_point(rigid, c), e = harris::run_point(beam, c);
+  REQUIRE(free.run.converged);
+  REQUIRE(r.run.converged);
+  REQUIRE(e.run.converged);
+  const auto fr = r.flap(), fe = e.flap();
+  // the coning of a sprung hinge: the hinge moment balance I Omega^2 (nu0^2 beta0 - nu0^2
+  // beta0_free) = -k (beta0 - precone), nu0^2 = 1 + e S / I, the aerodynamic moment the same
+  // (to the change of inflow the coning makes)
+  const double nu02 = 1 + harris::hinge_offset * harris::weight_moment / harris::flap_inertia;
+  const double kstar = 0.2;
+  const double expected = (nu02 * free.flap().beta0 + kstar * deg_to_rad(3.0)) / (nu02 + kstar);
+  INFO("rigid beta0 a1 b1 = " << rad_to_deg(fr.beta0) << " " << rad_to_deg(fr.a1) << " "
+                              << rad_to_deg(fr.b1) << ", beam " << rad_to_deg(fe.beta0) << " "
+                              << rad_to_deg(fe.a1) << " " << rad_to_deg(fe.b1) << " deg");
+  INFO("free coning " << rad_to_deg(free.flap().beta0) << " deg, spring balance "
+                       << rad_to_deg(expected) << " deg");
+  CHECK(std::abs(rad_to_deg(fr.beta0 - expected)) < 0.1);
+  CHECK(std::abs(rad_to_deg(fe.beta0 - fr.beta0)) < 0.05);
+  CHECK(std::abs(rad_to_deg(fe.a1 - fr.a1)) < 0.05);
+  CHECK(std::abs(rad_to_deg(fe.b1 - fr.b1)) < 0.05);
 }
