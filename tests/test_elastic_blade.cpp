@@ -21,6 +21,23 @@ concept composes = requires {
   typename rotor_solver<B, wake::frozen<wake::uniform>, airfoil::thin_airfoil, I>;
 };
 
+// The Harris rotor flown at the measured collective with 12 strips, rigid blades ...
+harris::run_settings rigid_settings() {
+  harris::run_settings rs;
+  rs.stations = 12;
+  rs.trim = false;
+  rs.max_revolutions = 60;
+  return rs;
+}
+// ... and with elastic ones of every stiffness x 100 on 8 elements.
+harris::run_settings stiff_beam_settings() {
+  harris::run_settings rb = rigid_settings();
+  rb.blade = blade_kind::beam;
+  rb.stiffness_scale = 100;
+  rb.elements = 8;
+  return rb;
+}
+
 }  // namespace
 
 static_assert(blade::blade_model<blade::elastic_blade>);
@@ -82,14 +99,7 @@ TEST_CASE("Stiff articulated elastic blades reproduce the rigid hinged blades (H
   const std::string data = AZIMUTH_DATA_DIR;
   const airfoil::table foil(airfoil::read_cld(data + "/23573.cld"));
   const auto cases = harris::read_conditions(data + "/harris_conditions.csv");
-  harris::run_settings rs;
-  rs.stations = 12;
-  rs.trim = false;
-  rs.max_revolutions = 60;
-  harris::run_settings rb = rs;
-  rb.blade = blade_kind::beam;
-  rb.stiffness_scale = 100;
-  rb.elements = 8;
+  const harris::run_settings rs = rigid_settings(), rb = stiff_beam_settings();
 #if AZIMUTH_ASAN
   const int points[] = {4};  // under the sanitizers one point: the three took 38 s there
 #else
@@ -129,14 +139,7 @@ TEST_CASE("Stiff elastic blades with a flap spring and a precone reproduce the r
   const auto& c = *std::find_if(cases.begin(), cases.end(), [](const auto& x) {
     return x.sweep == "collective" && x.index == 4;
   });
-  harris::run_settings rs;
-  rs.stations = 12;
-  rs.trim = false;
-  rs.max_revolutions = 60;
-  harris::run_settings rb = rs;
-  rb.blade = blade_kind::beam;
-  rb.stiffness_scale = 100;
-  rb.elements = 8;
+  const harris::run_settings rs = rigid_settings(), rb = stiff_beam_settings();
   const double spring = 0.2 * harris::flap_inertia * harris::omega * harris::omega;
   rotor_case rigid = harris::make_case(c, foil, rs), beam = harris::make_case(c, foil, rb);
   for (auto* h : {&rigid.blade.rigid()->flap, &beam.blade.beam()->flap}) {

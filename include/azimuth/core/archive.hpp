@@ -85,6 +85,19 @@ inline std::string unescape(std::string_view s) {
   }
   return out;
 }
+/// A scope of an archive (writer or reader) for its lifetime: names inside are "<scope>.<name>".
+template <class Archive>
+class archive_scope {
+ public:
+  archive_scope(Archive& a, std::string_view name) : a_(a) { a_.push(name); }
+  ~archive_scope() { a_.pop(); }
+  archive_scope(const archive_scope&) = delete;
+  archive_scope& operator=(const archive_scope&) = delete;
+
+ private:
+  Archive& a_;
+};
+
 inline std::string hex(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%a", v);
@@ -96,6 +109,8 @@ inline std::string hex(double v) {
 /// written by `save` (to a temporary file renamed over the target, so an interrupted save never
 /// leaves a truncated restart file).
 class archive_writer {
+  friend class detail::archive_scope<archive_writer>;
+
  public:
   archive_writer() = default;
 
@@ -108,17 +123,9 @@ class archive_writer {
   }
 
   /// Opens a scope (names inside become "<scope>.<name>") for the lifetime of the returned guard.
-  class scope_guard {
-   public:
-    scope_guard(archive_writer& a, std::string_view name) : a_(a) { a_.push(name); }
-    ~scope_guard() { a_.pop(); }
-    scope_guard(const scope_guard&) = delete;
-    scope_guard& operator=(const scope_guard&) = delete;
-
-   private:
-    archive_writer& a_;
-  };
-  [[nodiscard]] scope_guard scope(std::string_view name) { return scope_guard(*this, name); }
+  [[nodiscard]] detail::archive_scope<archive_writer> scope(std::string_view name) {
+    return {*this, name};
+  }
 
   /// The archive's text.
   std::string text() const {
@@ -217,6 +224,8 @@ class archive_writer {
 /// entry, or of an entry of the wrong kind or size, throws file_error naming the file, the line
 /// and the entry.
 class archive_reader {
+  friend class detail::archive_scope<archive_reader>;
+
  public:
   /// Parses the archive in `path` (file_error if it cannot be read or is not an archive).
   explicit archive_reader(const std::string& path) : file_(path) {
@@ -249,17 +258,9 @@ class archive_reader {
   }
 
   /// Opens a scope for the lifetime of the guard.
-  class scope_guard {
-   public:
-    scope_guard(archive_reader& a, std::string_view name) : a_(a) { a_.push(name); }
-    ~scope_guard() { a_.pop(); }
-    scope_guard(const scope_guard&) = delete;
-    scope_guard& operator=(const scope_guard&) = delete;
-
-   private:
-    archive_reader& a_;
-  };
-  [[nodiscard]] scope_guard scope(std::string_view name) { return scope_guard(*this, name); }
+  [[nodiscard]] detail::archive_scope<archive_reader> scope(std::string_view name) {
+    return {*this, name};
+  }
 
   /// Name of the archive (for messages).
   const std::string& file() const noexcept { return file_; }
