@@ -22,7 +22,7 @@ TEST_CASE("composing.md: the case layer, any blade, any wake, one runner", "[com
   p.hub.flap_hinge_offset = p.hub.lag_hinge_offset = 0.0191;
   p.mass_per_length = 0.2;
   p.lag.damper = 0.54;
-  k.blade.params = p;                    // or a blade::elastic_blade_params
+  k.blade.params = p;  // or a blade::elastic_blade_params
   k.airfoil = airfoil::radial_distribution<>(airfoil::table(airfoil::read_cld("data/23573.cld")));
   k.control.collective = deg_to_rad(8.0);
   k.control.omega = 164.8;

@@ -92,7 +92,8 @@ TEST_CASE("circulation-coupled wake: the fixed point makes Gamma and downwash co
     for (int i = 0; i < 5; ++i) solver.step();
     // RK4: 4 stages per step, the first reused from the step's start snapshot; + 1 snapshot
     CHECK(solver.wake_workspace().free_calls - calls0 == 5 * (3 + 1));
-    CHECK(solver.wake_workspace().last_points == 2 * 12);  // all stations of both blades in one call
+    CHECK(solver.wake_workspace().last_points ==
+          2 * 12);  // all stations of both blades in one call
     CHECK(solver.coupling().unconverged == 0);
     CHECK(solver.coupling().max_residual <= 1e-10);
     return solver.snapshot();

@@ -162,7 +162,7 @@ TEST_CASE("Stiff elastic blades with a flap spring and a precone reproduce the r
                               << rad_to_deg(fr.b1) << ", beam " << rad_to_deg(fe.beta0) << " "
                               << rad_to_deg(fe.a1) << " " << rad_to_deg(fe.b1) << " deg");
   INFO("free coning " << rad_to_deg(free.flap().beta0) << " deg, spring balance "
-                       << rad_to_deg(expected) << " deg");
+                      << rad_to_deg(expected) << " deg");
   CHECK(std::abs(rad_to_deg(fr.beta0 - expected)) < 0.1);
   CHECK(std::abs(rad_to_deg(fe.beta0 - fr.beta0)) < 0.05);
   CHECK(std::abs(rad_to_deg(fe.a1 - fr.a1)) < 0.05);

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "azimuth/detail/config.hpp"
 #include "azimuth/airfoil/airfoil.hpp"
 #include "azimuth/analysis/revolution.hpp"
 #include "azimuth/control/trim.hpp"
+#include "azimuth/detail/config.hpp"
 #include "azimuth/integrate/odeint.hpp"
 #include "azimuth/solver/rotor_solver.hpp"
 #include "azimuth/wake/frozen.hpp"

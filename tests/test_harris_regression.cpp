@@ -107,7 +107,6 @@ TEST_CASE("Harris, coupled step: reproduces the per-blade step it replaced",
     rs.wake = law;
     const std::string name(info(law).name);
     WARN(name << ": largest change "
-              << largest_change("harris_" + name + "_before_coupled_step.csv", rs, 0.01)
-              << " deg");
+              << largest_change("harris_" + name + "_before_coupled_step.csv", rs, 0.01) << " deg");
   }
 }

@@ -173,8 +173,9 @@ TEST_CASE("restart: a file from another case is refused, naming what differs", "
   (void)run(drees, 1, "", file);
   rotor_case other = drees;
   other.wake.kind = wake_kind::uniform;
-  CHECK_THROWS_WITH(run(other, 1, file, ""),
-                    Catch::Contains("wake.model = drees in the restart file, uniform in this case"));
+  CHECK_THROWS_WITH(
+      run(other, 1, file, ""),
+      Catch::Contains("wake.model = drees in the restart file, uniform in this case"));
   other = drees;
   other.blade.planform().stations = 9;
   CHECK_THROWS_WITH(run(other, 1, file, ""), Catch::Contains("rotor.stations"));

@@ -464,9 +464,10 @@ TEST_CASE("a locked (hingeless) rotor needs no [mass] table", "[case]") {
 TEST_CASE("a free wake that removes its particles inside the disc is refused", "[case][checks]") {
   for (const char* r : {"0.5", "1e-9", "1.4"}) {
     INFO("removal_radii = " << r);
-    const auto e = read_error("removal.toml", edit("model = \"pitt_peters\"\ntip_loss = true\n"
-                                                   "relaxation_revs = 0.3",
-                                                   std::string("model = \"vpm\"\nremoval_radii = ") + r));
+    const auto e =
+        read_error("removal.toml", edit("model = \"pitt_peters\"\ntip_loss = true\n"
+                                        "relaxation_revs = 0.3",
+                                        std::string("model = \"vpm\"\nremoval_radii = ") + r));
     CHECK(e.file_error);
     CHECK(contains(e.what, "removal.toml:"));
     CHECK(contains(e.what, "wake.removal_radii: particles removed within"));
@@ -519,8 +520,9 @@ TEST_CASE("absurd inputs are caught at the input, naming the key", "[case][check
   CHECK(contains(e.what, "rotor.chord"));
   CHECK(contains(e.what, "solidity"));
   // a flap inertia of 1e-9 kg m^2 with a real first moment
-  e = read_error("inertia.toml", edit("mass_start = 0.2", "mass_start = 0.2\nflap_first_moment = "
-                                                          "2.0\nflap_inertia = 1e-9"));
+  e = read_error("inertia.toml", edit("mass_start = 0.2",
+                                      "mass_start = 0.2\nflap_first_moment = "
+                                      "2.0\nflap_inertia = 1e-9"));
   INFO(e.what);
   CHECK(contains(e.what, "mass.flap_inertia"));
   CHECK(contains(e.what, "check their units"));
@@ -567,18 +569,22 @@ TEST_CASE("--set errors name the --set argument; an empty value unsets a key", "
   CHECK(contains(e.what, "nothing to unset"));
 }
 
-TEST_CASE("a hub-moment trim of a rotor without hub-moment authority is refused", "[case][checks]") {
+TEST_CASE("a hub-moment trim of a rotor without hub-moment authority is refused",
+          "[case][checks]") {
   // flap hinge at the axis, no spring: the mean hub moments do not depend on the cyclic
   std::string s = edit("flap_hinge_offset = 0.05\nlag_hinge_offset = 0.08", "");
   s = std::string(s).replace(s.find("flap_spring = 120.0\n"), 20, "");
-  s = s.replace(s.find("target = \"thrust_and_flapping\""), 30, "target = \"thrust_and_hub_moments\"");
+  s = s.replace(s.find("target = \"thrust_and_flapping\""), 30,
+                "target = \"thrust_and_hub_moments\"");
   const auto e = read_error("authority.toml", s);
   INFO(e.what);
-  CHECK(contains(e.what, "trim.target: 'thrust_and_hub_moments': a rotor with a free flap hinge "
-                         "at the axis"));
+  CHECK(contains(e.what,
+                 "trim.target: 'thrust_and_hub_moments': a rotor with a free flap hinge "
+                 "at the axis"));
   // a flap spring gives it authority
   std::string t = edit("flap_hinge_offset = 0.05\nlag_hinge_offset = 0.08", "");
-  t = t.replace(t.find("target = \"thrust_and_flapping\""), 30, "target = \"thrust_and_hub_moments\"");
+  t = t.replace(t.find("target = \"thrust_and_flapping\""), 30,
+                "target = \"thrust_and_hub_moments\"");
   CHECK_NOTHROW(io::read_rotor_case(write("authority_ok.toml", t)));
 }
 
@@ -617,8 +623,9 @@ inertia = [[0.05, 1e-3, 1e-5, 1e-3], [2.0, 8e-4, 1e-5, 8e-4]]
   // a [mass] table next to a beam blade names the key to use
   const auto e = read_error("beam_mass.toml",
                             edit("lag_hinge_offset = 0.08", "lag_hinge_offset = 0.05") + beam_keys);
-  CHECK(contains(e.what, "mass.mass_per_length: a beam blade's mass is blade.section."
-                         "mass_per_length"));
+  CHECK(contains(e.what,
+                 "mass.mass_per_length: a beam blade's mass is blade.section."
+                 "mass_per_length"));
   // so does a lag hinge apart from the flap hinge
   std::string d = base;
   d.erase(d.find("[mass]"), d.find("[operating]") - d.find("[mass]"));

@@ -11,9 +11,9 @@
 
 #include <unistd.h>
 
+#include "azimuth/case/run.hpp"
 #include "azimuth/io/csv.hpp"
 #include "azimuth/io/rotor_case_reader.hpp"
-#include "azimuth/case/run.hpp"
 #include "azimuth_examples/harris_rotor.hpp"
 
 using namespace azimuth;
@@ -208,8 +208,8 @@ TEST_CASE("the UH-60A forward-flight case trims to its thrust and zero hub momen
   REQUIRE(t.converged);
   CHECK(t.last.ct == Approx(*c.trim.ct).margin(c.trim.ct_tolerance * r.solidity));
   const double scale =
-      r.solidity /
-      analysis::torque_coefficient(1.0, c.flight.density, c.control.omega, c.blade.planform().radius);
+      r.solidity / analysis::torque_coefficient(1.0, c.flight.density, c.control.omega,
+                                                c.blade.planform().radius);
   CHECK(std::abs(t.last.hub_moment.x()) <= c.trim.moment_tolerance * scale);
   CHECK(std::abs(t.last.hub_moment.y()) <= c.trim.moment_tolerance * scale);
   CHECK(t.iterations <= 6);
@@ -283,6 +283,8 @@ TEST_CASE("a result that fails a physical check is not converged", "[cases][chec
 // wake::vortex_particles takes a kernel (a vpm::regularization) first: a wrong first argument
 // is rejected where the type is named, not deep inside a step
 template <class K>
-concept names_a_free_wake = requires { typename wake::vortex_particles<K>; };
+concept names_a_free_wake = requires {
+  typename wake::vortex_particles<K>;
+};
 static_assert(names_a_free_wake<vpm::winckelmans_leonard>);
 static_assert(!names_a_free_wake<double>);

@@ -364,7 +364,7 @@ TEST_CASE("periodicity covers every observable: a slowly settling lag delays con
   p.lag.locked = false;
   p.hub.flap_hinge_offset = p.hub.lag_hinge_offset = 0.1;
   p.planform.root_cutout = 0.1;  // no strips inboard of the hinges
-  p.lag.damper = 0.02;  // a few percent of critical
+  p.lag.damper = 0.02;           // a few percent of critical
   controls c;
   c.collective = deg_to_rad(6);
   c.omega = 30;

@@ -110,10 +110,10 @@ TEST_CASE("tree_evaluator picks the tree above its crossover, overridable", "[tr
 
 TEMPLATE_TEST_CASE("field_integrator with the tree follows the direct SIMD sum",
                    "[tree][evaluator]", float, double) {
-  // 3 RK3 steps of a rotor-wake-like field of 3600 particles (1200 under the sanitizers) with stretching and relaxation
-  // (velocity and gradient every stage), tree (forced) against the direct SIMD kernel. The step
-  // keeps u dt / ds ~ 0.5 (with 0.01, ~2.8, the integration itself is unstable and amplifies any
-  // difference, the tree's or round-off's, 15-fold per step).
+  // 3 RK3 steps of a rotor-wake-like field of 3600 particles (1200 under the sanitizers) with
+  // stretching and relaxation (velocity and gradient every stage), tree (forced) against the direct
+  // SIMD kernel. The step keeps u dt / ds ~ 0.5 (with 0.01, ~2.8, the integration itself is
+  // unstable and amplifies any difference, the tree's or round-off's, 15-fold per step).
   field_dynamics_params p;
   p.stretching = stretching_scheme::transposed;
   p.relaxation = 0.05;

@@ -19,9 +19,9 @@
 
 #include "azimuth/airfoil/airfoil.hpp"
 #include "azimuth/case/rotor_view.hpp"
+#include "azimuth/io/output_path.hpp"
 #include "azimuth/io/vtk.hpp"
 #include "azimuth/solver/observers.hpp"
-#include "azimuth/io/output_path.hpp"
 #include "azimuth_examples/cli_exit.hpp"
 #include "azimuth_examples/data_dir.hpp"
 #include "azimuth_examples/harris_rotor.hpp"
@@ -124,8 +124,7 @@ point run_case(const harris::test_case& c, const options& o, const airfoil::tabl
                    "%s:%d  rev %ld  step %ld  particles %zu  %.1f ms/step  ETA <= %.0f s  "
                    "(circulation: %.1f iterations per solve, %ld unconverged)\n",
                    c.sweep.c_str(), c.index, s.step_index() / n + 1, s.step_index(),
-                   s.particle_count(), 1e3 * per,
-                   per * static_cast<double>(total - s.step_index()),
+                   s.particle_count(), 1e3 * per, per * static_cast<double>(total - s.step_index()),
                    s.coupling().evaluations
                        ? double(s.coupling().iterations) / double(s.coupling().evaluations)
                        : 0.0,
@@ -150,8 +149,8 @@ std::vector<harris::test_case> select(const std::vector<harris::test_case>& all,
       whole = r.ec == std::errc{} && r.ptr == last && first != last;
     }
     if (colon == std::string::npos || !whole || n <= 0)
-      throw CLI::ValidationError("--case", "takes SWEEP:N with N a whole number >= 1, got '" +
-                                               v + "'");
+      throw CLI::ValidationError("--case",
+                                 "takes SWEEP:N with N a whole number >= 1, got '" + v + "'");
     const std::string s = v.substr(0, colon);
     const bool found = std::any_of(all.begin(), all.end(),
                                    [&](const auto& c) { return c.sweep == s && c.index == n; });

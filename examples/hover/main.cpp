@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "azimuth/airfoil/airfoil.hpp"
-#include "azimuth/io/csv.hpp"
 #include "azimuth/case/run.hpp"
+#include "azimuth/io/csv.hpp"
 #include "azimuth/wake/momentum.hpp"
 #include "azimuth_examples/data_dir.hpp"
 #include "azimuth_examples/harris_rotor.hpp"

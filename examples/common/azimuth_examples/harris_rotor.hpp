@@ -258,8 +258,8 @@ inline rotor_case make_case(const test_case& c, const airfoil::table& foil,
   if (free_wake) p.load_tolerance = 2e-4;
   // hover: the free wake below the disc never repeats exactly (docs/free_wake.md, All 17 points)
   p.averaging_revolutions = rs.averaging_revolutions > 0 ? rs.averaging_revolutions
-                            : free_wake && c.mu < 0.01 ? 5
-                                                       : 1;
+                            : free_wake && c.mu < 0.01   ? 5
+                                                         : 1;
   return k;
 }
 

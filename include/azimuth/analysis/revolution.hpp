@@ -38,12 +38,12 @@ struct flapping {
 
 /// Harmonics of one observable of the blade model over a revolution (all blades).
 struct observable_summary {
-  std::string name;   ///< observable_info::name
-  bool angle = true;  ///< an angle [rad] (else a fraction of R)
+  std::string name;                               ///< observable_info::name
+  bool angle = true;                              ///< an angle [rad] (else a fraction of R)
   observable_role role = observable_role::other;  ///< observable_info::role
-  harmonics h;        ///< mean and first harmonics against each blade's azimuth
-  double min = 0;     ///< extreme of blade 1 over the revolution
-  double max = 0;     ///< extreme of blade 1 over the revolution
+  harmonics h;     ///< mean and first harmonics against each blade's azimuth
+  double min = 0;  ///< extreme of blade 1 over the revolution
+  double max = 0;  ///< extreme of blade 1 over the revolution
 };
 
 /// What one revolution gives (averages over the revolution and over the blades).
@@ -52,14 +52,14 @@ struct revolution_summary {
   double time = 0;     ///< time at the end of the revolution [s]
   /// Every observable the blade model reports (Blade::observables), in its order.
   std::vector<observable_summary> observables;
-  double thrust = 0;                  ///< mean rotor thrust along +z_H [N]
-  double torque = 0;                  ///< mean aerodynamic torque [N m]
-  vec3 hub_force = vec3::Zero();      ///< mean aerodynamic force on the hub, frame H [N]
-  vec3 hub_moment = vec3::Zero();     ///< mean aerodynamic moment about the hub centre, H [N m]
-  double ct = 0;                      ///< CT = T / (rho pi R^2 (Omega R)^2)
-  double cq = 0;                      ///< CQ = Q / (rho pi R^3 (Omega R)^2)
-  double cp = 0;                      ///< CP = P / (rho pi R^2 (Omega R)^3) = CQ
-  double ct_over_sigma = 0;           ///< CT / sigma
+  double thrust = 0;               ///< mean rotor thrust along +z_H [N]
+  double torque = 0;               ///< mean aerodynamic torque [N m]
+  vec3 hub_force = vec3::Zero();   ///< mean aerodynamic force on the hub, frame H [N]
+  vec3 hub_moment = vec3::Zero();  ///< mean aerodynamic moment about the hub centre, H [N m]
+  double ct = 0;                   ///< CT = T / (rho pi R^2 (Omega R)^2)
+  double cq = 0;                   ///< CQ = Q / (rho pi R^3 (Omega R)^2)
+  double cp = 0;                   ///< CP = P / (rho pi R^2 (Omega R)^3) = CQ
+  double ct_over_sigma = 0;        ///< CT / sigma
   /// Figure of merit CT^1.5 / (sqrt 2 CP) (meaningful in hover; 0 when CP <= 0 or CT <= 0).
   double figure_of_merit = 0;
   double collective =

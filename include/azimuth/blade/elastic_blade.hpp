@@ -13,8 +13,8 @@
 
 #include "azimuth/blade/concepts.hpp"
 #include "azimuth/blade/detail/station_pose.hpp"
-#include "azimuth/blade/hodges_beam/hodges_beam.hpp"
 #include "azimuth/blade/hinge.hpp"
+#include "azimuth/blade/hodges_beam/hodges_beam.hpp"
 #include "azimuth/core/error.hpp"
 #include "azimuth/core/stage_types.hpp"
 #include "azimuth/core/transforms.hpp"
@@ -144,8 +144,7 @@ class elastic_blade {
   std::array<double, 5> observe(const state& s) const {
     const line_point root = beam_.at(s.beam, 0.0), tip = beam_.at(s.beam, beam_.length());
     const mat3& ra = root.axes;
-    const vec3 dir =
-        hinged() ? vec3(ra.col(0)) : vec3((tip.position - root.position).normalized());
+    const vec3 dir = hinged() ? vec3(ra.col(0)) : vec3((tip.position - root.position).normalized());
     const auto [beta, zeta] = hinge_angles(dir);
     const vec3 dev = tip.position - (root.position + beam_.length() * ra.col(0));
     const mat3 rel = ra.transpose() * tip.axes;
@@ -243,17 +242,17 @@ class elastic_blade {
                 "a spring or damper acts at a hinge: the blade's root is clamped");
     const auto& c = p.section;
     using named = std::pair<const geometry::radial_function*, const char*>;
-    for (const auto& [f, name] : std::initializer_list<named>{{&c.ea, "ea"},
-                                                              {&c.ga2, "ga2"},
-                                                              {&c.ga3, "ga3"},
-                                                              {&c.gj, "gj"},
-                                                              {&c.ei2, "ei2"},
-                                                              {&c.ei3, "ei3"},
-                                                              {&c.mass_per_length,
-                                                               "mass_per_length"},
-                                                              {&c.inertia[0], "inertia[0]"},
-                                                              {&c.inertia[1], "inertia[1]"},
-                                                              {&c.inertia[2], "inertia[2]"}})
+    for (const auto& [f, name] :
+         std::initializer_list<named>{{&c.ea, "ea"},
+                                      {&c.ga2, "ga2"},
+                                      {&c.ga3, "ga3"},
+                                      {&c.gj, "gj"},
+                                      {&c.ei2, "ei2"},
+                                      {&c.ei3, "ei3"},
+                                      {&c.mass_per_length, "mass_per_length"},
+                                      {&c.inertia[0], "inertia[0]"},
+                                      {&c.inertia[1], "inertia[1]"},
+                                      {&c.inertia[2], "inertia[2]"}})
       f->validate(std::string("elastic_blade_params.section.") + name);
     return p;
   }
@@ -294,11 +293,11 @@ class elastic_blade {
       const vec3 inertia(positive(c.inertia[0], rm, "inertia[0]"),
                          positive(c.inertia[1], rm, "inertia[1]"),
                          positive(c.inertia[2], rm, "inertia[2]"));
-      bp.sections.push_back(beam_section::diagonal(
-          s * positive(c.ea, rm, "ea"), s * positive(c.ga2, rm, "ga2"),
-          s * positive(c.ga3, rm, "ga3"), s * positive(c.gj, rm, "gj"),
-          s * positive(c.ei2, rm, "ei2"), s * positive(c.ei3, rm, "ei3"),
-          positive(c.mass_per_length, rm, "mass_per_length"), inertia));
+      bp.sections.push_back(
+          beam_section::diagonal(s * positive(c.ea, rm, "ea"), s * positive(c.ga2, rm, "ga2"),
+                                 s * positive(c.ga3, rm, "ga3"), s * positive(c.gj, rm, "gj"),
+                                 s * positive(c.ei2, rm, "ei2"), s * positive(c.ei3, rm, "ei3"),
+                                 positive(c.mass_per_length, rm, "mass_per_length"), inertia));
     }
     const bool flap_free = !p.flap.locked, lag_free = !p.lag.locked;
     if (p.root == blade_root::hinged && (flap_free || lag_free)) {

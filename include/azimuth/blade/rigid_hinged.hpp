@@ -355,9 +355,9 @@ class rigid_hinged {
       const double inertia = m.second_moment + 2 * a * m.first_moment + m.mass * a * a;
       const char* name = p_.flap_inertia ? "rigid_hinged_params.flap_inertia"
                                          : "rigid_hinged_params.flap_first_moment";
-      require(inertia > 0 && sf * sf <= 10 * m.mass * inertia, name, "the flap moments S_beta = ",
-              sf, " kg m and I_beta = ", inertia, " kg m^2 imply a blade of at least S^2/I = ",
-              inertia > 0 ? sf * sf / inertia : 1e300,
+      require(inertia > 0 && sf * sf <= 10 * m.mass * inertia, name,
+              "the flap moments S_beta = ", sf, " kg m and I_beta = ", inertia,
+              " kg m^2 imply a blade of at least S^2/I = ", inertia > 0 ? sf * sf / inertia : 1e300,
               " kg, more than 10 times the blade's mass from mass_per_length (", m.mass,
               " kg): check their units");
     }

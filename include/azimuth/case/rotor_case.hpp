@@ -33,7 +33,9 @@ namespace azimuth {
 enum class blade_kind { rigid, beam };
 
 /// Name of a blade kind in case files ("rigid", "beam").
-inline std::string_view to_string(blade_kind k) { return k == blade_kind::rigid ? "rigid" : "beam"; }
+inline std::string_view to_string(blade_kind k) {
+  return k == blade_kind::rigid ? "rigid" : "beam";
+}
 
 /// The blade of a case: the rigid hinged blade (blade::rigid_hinged, advanced by RK4) or the
 /// elastic blade on the Hodges beam (blade::elastic_blade, advanced by generalized-alpha with
@@ -231,8 +233,9 @@ inline void rotor_case::validate() const {
     const double mach = (control.omega * r + v_inplane) / flight.speed_of_sound;
     const auto range = airfoil::section_mach_range(airfoil, r);
     require(mach <= range.max, "controls.omega", "station ", i + 1, " (r = ", r,
-            " m) reaches Mach ", mach, " on the advancing side (Omega r + V = ",
-            control.omega * r + v_inplane, " m/s at a speed of sound of ", flight.speed_of_sound,
+            " m) reaches Mach ", mach,
+            " on the advancing side (Omega r + V = ", control.omega * r + v_inplane,
+            " m/s at a speed of sound of ", flight.speed_of_sound,
             " m/s), beyond its airfoil's Mach range [", range.min, ", ", range.max,
             "]: is omega in rad/s (not rpm), the speed of sound in m/s?");
   }
@@ -257,10 +260,11 @@ inline void rotor_case::validate() const {
       spring = b.flap.spring;
       flap_free = b.root == blade::blade_root::hinged && !b.flap.locked;
     }
-    require(!flap_free || offset > 0 || spring > 0, "trim.target",
-            "'thrust_and_hub_moments': a rotor with a free flap hinge at the axis (no hinge offset, "
-            "no flap spring) has no hub-moment authority: its mean hub moments do not depend on "
-            "the cyclic; trim to flapping instead (thrust_and_flapping)");
+    require(
+        !flap_free || offset > 0 || spring > 0, "trim.target",
+        "'thrust_and_hub_moments': a rotor with a free flap hinge at the axis (no hinge offset, "
+        "no flap spring) has no hub-moment authority: its mean hub moments do not depend on "
+        "the cyclic; trim to flapping instead (thrust_and_flapping)");
   }
   require(method == trim_method::newton || trim.target == trim_target::none ||
               trim.target == trim_target::thrust,

@@ -23,11 +23,11 @@ namespace azimuth {
 class rotor_view {
  public:
   virtual ~rotor_view() = default;
-  virtual double time() const = 0;                       ///< [s]
-  virtual long step_index() const = 0;                   ///< steps since the start
-  virtual int number_of_blades() const = 0;              ///< N_b
-  virtual int steps_per_revolution() const = 0;          ///< of the time step
-  virtual double blade_azimuth(int k) const = 0;         ///< of blade k [rad], in [0, 2 pi)
+  virtual double time() const = 0;                ///< [s]
+  virtual long step_index() const = 0;            ///< steps since the start
+  virtual int number_of_blades() const = 0;       ///< N_b
+  virtual int steps_per_revolution() const = 0;   ///< of the time step
+  virtual double blade_azimuth(int k) const = 0;  ///< of blade k [rad], in [0, 2 pi)
   virtual std::span<const observable_info> observables() const = 0;  ///< of the blade model
   virtual std::vector<double> observe(int k) const = 0;  ///< blade k's observables [rad, R]
   virtual const rotor_snapshot& snapshot() const = 0;    ///< poses and loads now (H)

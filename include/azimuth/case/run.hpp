@@ -55,8 +55,8 @@ struct rotor_case_result {
   /// `trim.last` averages and their standard deviations, field by field.
   int averaged_revolutions = 1;
   analysis::revolution_summary scatter;
-  long steps = 0;              ///< time steps at the end (including a resumed run's)
-  std::size_t particles = 0;   ///< free wake: particles at the end
+  long steps = 0;             ///< time steps at the end (including a resumed run's)
+  std::size_t particles = 0;  ///< free wake: particles at the end
   /// Physical checks the result failed (empty: all passed). A result that fails one is not
   /// converged (`converged` false), whatever the trim says.
   std::vector<result_check> failed_checks;
@@ -98,8 +98,8 @@ inline void check_restart_keys(archive_reader& ar, const rotor_case& c) {
   for (const auto& [key, value] : now) {
     const std::string* s = find(saved, key);
     if (!s)
-      ar.fail("case", "written by another case: its model has no key " + key + " (this case: " +
-                          key + " = " + value + ")");
+      ar.fail("case", "written by another case: its model has no key " + key +
+                          " (this case: " + key + " = " + value + ")");
     if (*s != value)
       ar.fail("case", "written by another case: " + key + " = " + *s + " in the restart file, " +
                           value + " in this case");
@@ -144,8 +144,8 @@ inline std::vector<result_check> check_result(const rotor_case& c,
       break;
     }
     const double r = std::max(c.airfoil.start(i), pf.root_cutout);
-    const double mach = std::min(0.3, c.control.omega * std::max(r, 0.5 * pf.radius) /
-                                          c.flight.speed_of_sound);
+    const double mach =
+        std::min(0.3, c.control.omega * std::max(r, 0.5 * pf.radius) / c.flight.speed_of_sound);
     for (int d = -30; d <= 30; ++d)
       cl_max = std::max(cl_max, std::abs(a.coefficients(deg_to_rad(d), mach).cl));
   }
@@ -280,8 +280,8 @@ inline rotor_case_result run_rotor_case(const rotor_case& c, const run_options& 
 
 /// The same with a revolution observer (a callable taking `const trim_revolution&`).
 template <class OnRevolution>
-requires std::is_invocable_v<OnRevolution&, const trim_revolution&>
-rotor_case_result run_rotor_case(const rotor_case& c, OnRevolution&& on_revolution) {
+requires std::is_invocable_v<OnRevolution&, const trim_revolution&> rotor_case_result
+run_rotor_case(const rotor_case& c, OnRevolution&& on_revolution) {
   run_options o;
   o.on_revolution = [&on_revolution](const trim_revolution& r) { on_revolution(r); };
   return run_rotor_case(c, o);

@@ -138,7 +138,7 @@ struct full_trim_result {
 /// its first revolution), and the Jacobian of the targets with respect to the controls (so the
 /// resumed trim does not recompute it). Filled by `full_trim`; given back to continue.
 struct trim_memory {
-  int revolutions = 0;                              ///< revolutions run over all trims
+  int revolutions = 0;                               ///< revolutions run over all trims
   std::optional<analysis::revolution_summary> last;  ///< the last revolution, if any
   Eigen::MatrixXd jacobian;  ///< d residual / d controls of the last trim (empty: none)
 };

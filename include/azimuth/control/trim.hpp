@@ -94,9 +94,8 @@ void print_revolution(const Solver& solver, const trim_options& opt,
                       std::chrono::steady_clock::time_point t0, const char* changes) {
   const int n = solver.settings().steps_per_revolution;
   const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::fprintf(stderr,
-               "  rev %3d  step %6ld  CT/sigma %.5f  %s  %s  %.3f ms/step  ETA <= %.2f s\n", rev,
-               static_cast<long>(solver.step_index()), sum.ct_over_sigma,
+  std::fprintf(stderr, "  rev %3d  step %6ld  CT/sigma %.5f  %s  %s  %.3f ms/step  ETA <= %.2f s\n",
+               rev, static_cast<long>(solver.step_index()), sum.ct_over_sigma,
                first_harmonics_text(sum).c_str(), changes, 1e3 * el / (rev * n),
                el / rev * (opt.max_revolutions - rev));
 }

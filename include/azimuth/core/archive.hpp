@@ -252,9 +252,9 @@ class archive_reader {
   bool has(std::string_view name) const {
     const std::string p = path_of(name);
     auto it = entries_.lower_bound(p);
-    return it != entries_.end() &&
-           (it->first == p || (it->first.size() > p.size() && it->first.compare(0, p.size(), p) == 0 &&
-                               it->first[p.size()] == '.'));
+    return it != entries_.end() && (it->first == p || (it->first.size() > p.size() &&
+                                                       it->first.compare(0, p.size(), p) == 0 &&
+                                                       it->first[p.size()] == '.'));
   }
 
   /// Opens a scope for the lifetime of the guard.
@@ -289,8 +289,9 @@ class archive_reader {
       ++line;
       if (!header) {
         if (l != "azimuth-archive 1")
-          throw file_error(file_, line, "not an azimuth archive (the first line must be "
-                                        "'azimuth-archive 1')");
+          throw file_error(file_, line,
+                           "not an azimuth archive (the first line must be "
+                           "'azimuth-archive 1')");
         header = true;
         continue;
       }
@@ -371,9 +372,9 @@ class archive_reader {
     if (n < 0 || static_cast<std::size_t>(n) != t.size() - 1)
       throw file_error(file_, e.line, path() + ": count does not match the values");
     if (expect >= 0 && n != expect)
-      throw file_error(file_, e.line,
-                       path() + ": expected " + std::to_string(expect) + " values, found " +
-                           std::to_string(n));
+      throw file_error(
+          file_, e.line,
+          path() + ": expected " + std::to_string(expect) + " values, found " + std::to_string(n));
     t.erase(t.begin());
     return t;
   }
@@ -405,7 +406,8 @@ class archive_reader {
       const long long c = to_integer(e, t[0].substr(xpos + 1));
       if (r < 0 || c < 0 || static_cast<std::size_t>(r * c) != t.size() - 1)
         throw file_error(file_, e.line, path() + ": size does not match the values");
-      if constexpr (T::RowsAtCompileTime != Eigen::Dynamic || T::ColsAtCompileTime != Eigen::Dynamic) {
+      if constexpr (T::RowsAtCompileTime != Eigen::Dynamic ||
+                    T::ColsAtCompileTime != Eigen::Dynamic) {
         if ((T::RowsAtCompileTime != Eigen::Dynamic && r != T::RowsAtCompileTime) ||
             (T::ColsAtCompileTime != Eigen::Dynamic && c != T::ColsAtCompileTime))
           throw file_error(file_, e.line, path() + ": wrong matrix size");

@@ -64,8 +64,7 @@ concept elastic_blade_takes_an_implicit_scheme_such_as_generalized_alpha =
     std::same_as<Kind, implicit_second_order_kind> && implicit_second_order_integrator<I>;
 
 template <class I, class Kind>
-concept integrator_of_kind =
-    explicit_blade_takes_an_ode_integrator_such_as_rk4<I, Kind> ||
+concept integrator_of_kind = explicit_blade_takes_an_ode_integrator_such_as_rk4<I, Kind> ||
     elastic_blade_takes_an_implicit_scheme_such_as_generalized_alpha<I, Kind>;
 
 }  // namespace azimuth::integrate

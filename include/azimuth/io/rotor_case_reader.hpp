@@ -18,8 +18,8 @@
 #include "azimuth/airfoil/c81.hpp"
 #include "azimuth/airfoil/cld.hpp"
 #include "azimuth/airfoil/radial.hpp"
-#include "azimuth/io/toml_errors.hpp"
 #include "azimuth/case/rotor_case.hpp"
+#include "azimuth/io/toml_errors.hpp"
 #include "azimuth/wake/vortex_particles/dynamics.hpp"
 
 namespace azimuth::io {
@@ -222,9 +222,8 @@ class airfoil_reader {
 
 // An array of three numbers, or of [r, v1, v2, v3] rows (r [m] strictly increasing): three
 // radial functions (the section inertia of a beam blade).
-inline std::array<geometry::radial_function, 3> read_radial3(toml_table_reader& t,
-                                                            const std::string& key,
-                                                            const std::array<double, 3>& fallback) {
+inline std::array<geometry::radial_function, 3> read_radial3(
+    toml_table_reader& t, const std::string& key, const std::array<double, 3>& fallback) {
   std::array<geometry::radial_function, 3> out{fallback[0], fallback[1], fallback[2]};
   const toml::node* n = t.get(key);
   if (!n) return out;
@@ -283,7 +282,8 @@ inline std::string value_text(const toml::node& v) {
 inline void flatten(const toml::table& t, const std::string& prefix,
                     std::vector<std::pair<std::string, std::string>>& out) {
   for (auto&& [k, v] : t) {
-    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    const std::string key =
+        prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
     if (const toml::table* sub = v.as_table()) {
       flatten(*sub, key, out);
       continue;
@@ -416,11 +416,13 @@ inline rotor_case read_rotor_case(const std::filesystem::path& file,
   } else {
     auto& b = *c.blade.beam();
     if (mass.present())
-      mass.fail("mass_per_length", "a beam blade's mass is blade.section.mass_per_length "
-                                   "(the [mass] table is the rigid blade's)");
+      mass.fail("mass_per_length",
+                "a beam blade's mass is blade.section.mass_per_length "
+                "(the [mass] table is the rigid blade's)");
     if (e_lag != e_flap)
-      hub.fail("lag_hinge_offset", "a beam blade's flap and lag hinges coincide: give "
-                                   "lag_hinge_offset = flap_hinge_offset (or leave it out)");
+      hub.fail("lag_hinge_offset",
+               "a beam blade's flap and lag hinges coincide: give "
+               "lag_hinge_offset = flap_hinge_offset (or leave it out)");
     b.root_offset = e_flap;
     b.flap = flap;
     b.lag = lag;
@@ -428,8 +430,7 @@ inline rotor_case read_rotor_case(const std::filesystem::path& file,
                  ? blade::blade_root::clamped
                  : blade::blade_root::hinged;
     b.elements = static_cast<int>(bl.integer_or("elements", 16, 2, 10000));
-    b.stiffness_scale =
-        bl.checked("stiffness_scale", bl.number_or("stiffness_scale", 1.0), true);
+    b.stiffness_scale = bl.checked("stiffness_scale", bl.number_or("stiffness_scale", 1.0), true);
     section.expect({"EA", "GA2", "GA3", "GJ", "EI2", "EI3", "mass_per_length", "inertia"});
     auto& sc = b.section;
     sc.ea = detail::read_radial(section, "EA", 1.0, std::nullopt);
@@ -473,16 +474,17 @@ inline rotor_case read_rotor_case(const std::filesystem::path& file,
     f.speed = op.checked("advance_ratio", *mu, false) * c.control.omega * pf.radius /
               std::cos(f.shaft_tilt);
   if (speed) f.speed = op.checked("speed", *speed, false);
-  f.density_ramp_time = op.checked("density_ramp_revs", op.number_or("density_ramp_revs", 0.0),
-                                   false) *
-                        2 * pi / c.control.omega;
+  f.density_ramp_time =
+      op.checked("density_ramp_revs", op.number_or("density_ramp_revs", 0.0), false) * 2 * pi /
+      c.control.omega;
 
   // [controls]
   toml_table_reader ctl(doc, root.table("controls", true), "controls");
   ctl.expect({"collective_deg", "cyclic_cos_deg", "cyclic_sin_deg", "collective_reference"});
   auto angle = [](toml_table_reader& t, const char* key, std::optional<double> fallback) {
     const double v = fallback ? t.number_or(key, *fallback) : t.number(key);
-    if (!(std::abs(v) <= 90)) t.fail(key, "must be within +-90 deg, got " + azimuth::detail::fmt(v));
+    if (!(std::abs(v) <= 90))
+      t.fail(key, "must be within +-90 deg, got " + azimuth::detail::fmt(v));
     return deg_to_rad(v);
   };
   c.control.collective = angle(ctl, "collective_deg", std::nullopt);
@@ -533,7 +535,8 @@ inline rotor_case read_rotor_case(const std::filesystem::path& file,
   t.max_step = deg_to_rad(trim.checked("max_step_deg", trim.number_or("max_step_deg", 3.0), true));
   t.stall_ratio = trim.number_or("stall_ratio", 0.5);
   if (!(t.stall_ratio > 0 && t.stall_ratio < 1)) trim.fail("stall_ratio", "must be in (0, 1)");
-  if (auto a = trim.optional_number("lift_slope")) c.lift_slope = trim.checked("lift_slope", *a, true);
+  if (auto a = trim.optional_number("lift_slope"))
+    c.lift_slope = trim.checked("lift_slope", *a, true);
 
   // [wake]: the model, then the keys of its kind
   toml_table_reader wk(doc, root.table("wake", false), "wake");
@@ -560,7 +563,8 @@ inline rotor_case read_rotor_case(const std::filesystem::path& file,
       wk.fail("removal_radii", wake::removal_bound_reason(removal));
     w.removal_distance = removal * pf.radius;
     w.dynamics.relaxation = wk.number_or("relaxation", w.dynamics.relaxation);
-    const std::string stretching = wk.choice_or("stretching", "none", {"none", "classic", "transposed"});
+    const std::string stretching =
+        wk.choice_or("stretching", "none", {"none", "classic", "transposed"});
     w.dynamics.stretching = stretching == "classic"      ? vpm::stretching_scheme::classic
                             : stretching == "transposed" ? vpm::stretching_scheme::transposed
                                                          : vpm::stretching_scheme::none;
@@ -573,7 +577,8 @@ inline rotor_case read_rotor_case(const std::filesystem::path& file,
         wk.checked("inboard_cutoff_radii", wk.number_or("inboard_cutoff_radii", 0.0), false);
     if (!(cutoff <= 1)) wk.fail("inboard_cutoff_radii", "must be in [0, 1] (a fraction of R)");
     w.inboard_cutoff_radius = cutoff * pf.radius;
-    inboard_revs = wk.checked("inboard_cutoff_revs", wk.number_or("inboard_cutoff_revs", 0.0), false);
+    inboard_revs =
+        wk.checked("inboard_cutoff_revs", wk.number_or("inboard_cutoff_revs", 0.0), false);
     c.wake.double_precision = wk.choice_or("precision", "float", {"float", "double"}) == "double";
     if (wk.choice_or("evaluator", "tree", {"tree", "direct"}) == "direct")
       c.wake.evaluator.crossover = vpm::tree_evaluator::never_tree;
@@ -618,11 +623,12 @@ inline rotor_case read_rotor_case(const std::filesystem::path& file,
   c.settings.aero.small_angle = num.boolean_or("small_angle_aerodynamics", false);
   for (const char* key : {"newton_tolerance", "rho_inf"})
     if (num.has(key) && !beam)
-      c.notes.push_back(num.where(key) + "applies to the beam blade (blade.model = \"beam\") "
-                                         "only: ignored");
-  c.blade.beam_integrator.tolerance = num.checked(
-      "newton_tolerance",
-      num.number_or("newton_tolerance", info(c.wake.kind).frozen ? 1e-9 : 1e-5), true);
+      c.notes.push_back(num.where(key) +
+                        "applies to the beam blade (blade.model = \"beam\") "
+                        "only: ignored");
+  c.blade.beam_integrator.tolerance =
+      num.checked("newton_tolerance",
+                  num.number_or("newton_tolerance", info(c.wake.kind).frozen ? 1e-9 : 1e-5), true);
   c.blade.beam_integrator.rho_inf = num.number_or("rho_inf", c.blade.beam_integrator.rho_inf);
 
   // The library's own checks (cross-key constraints), reported against the keys they concern.
@@ -677,10 +683,16 @@ inline rotor_case read_rotor_case(const std::filesystem::path& file,
   keys["elastic_blade_params.elements"] = {&bl, "elements"};
   keys["elastic_blade_params.stiffness_scale"] = {&bl, "stiffness_scale"};
   const std::pair<const char*, const char*> section_keys[] = {
-      {"ea", "EA"},   {"ga2", "GA2"}, {"ga3", "GA3"},
-      {"gj", "GJ"},   {"ei2", "EI2"}, {"ei3", "EI3"},
-      {"mass_per_length", "mass_per_length"}, {"inertia[0]", "inertia"},
-      {"inertia[1]", "inertia"},              {"inertia[2]", "inertia"}};
+      {"ea", "EA"},
+      {"ga2", "GA2"},
+      {"ga3", "GA3"},
+      {"gj", "GJ"},
+      {"ei2", "EI2"},
+      {"ei3", "EI3"},
+      {"mass_per_length", "mass_per_length"},
+      {"inertia[0]", "inertia"},
+      {"inertia[1]", "inertia"},
+      {"inertia[2]", "inertia"}};
   for (const auto& [lib, key] : section_keys)
     keys[std::string("elastic_blade_params.section.") + lib] = {&section, key};
   const case_key blade_key = beam ? case_key{&bl, "model"} : case_key{&rotor, "radius"};

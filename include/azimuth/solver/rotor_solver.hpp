@@ -157,9 +157,8 @@ class rotor_solver {
     for (std::size_t k = 0; k < s.blades.size(); ++k)
       require(s.snapshot.blades[k].poses.size() == blade_.section_count() &&
                   s.snapshot.blades[k].loads.size() == blade_.section_count(),
-              "rotor_state.snapshot", "blade ", k + 1, " has ",
-              s.snapshot.blades[k].poses.size(), " stations in the state, ",
-              blade_.section_count(), " in the rotor");
+              "rotor_state.snapshot", "blade ", k + 1, " has ", s.snapshot.blades[k].poses.size(),
+              " stations in the state, ", blade_.section_count(), " in the rotor");
     set_controls(s.control);
     t_ = s.time;
     step_ = s.step;
@@ -355,8 +354,8 @@ class rotor_solver {
   }
 
   void evaluate_loads(rotor_snapshot& s, const wake_state_type& w) {
-    evaluate_section_loads(wake_, w, wake_ws_, s, airfoil_, flight_.speed_of_sound,
-                           settings_.aero, settings_.coupling, coupling_, loads_ws_);
+    evaluate_section_loads(wake_, w, wake_ws_, s, airfoil_, flight_.speed_of_sound, settings_.aero,
+                           settings_.coupling, coupling_, loads_ws_);
   }
 
   void integrate_loads(rotor_snapshot& s) {

@@ -177,8 +177,8 @@ void solve_circulation_newton(const Wake& wake, const typename Wake::state& wst,
 template <wake::wake_model Wake, airfoil::section_airfoil_model Airfoil>
 void evaluate_section_loads(const Wake& wake, const typename Wake::state& wst,
                             typename Wake::workspace& wws, rotor_snapshot& s,
-                            const Airfoil& airfoil,
-                            double speed_of_sound, const aero::blade_element_options& aero_opt,
+                            const Airfoil& airfoil, double speed_of_sound,
+                            const aero::blade_element_options& aero_opt,
                             const coupling_settings& cs, coupling_report& report,
                             section_loads_workspace& ws) {
   std::size_t m = 0;

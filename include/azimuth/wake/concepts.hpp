@@ -40,8 +40,7 @@ struct probe_evaluate {
 ///    solved in the same evaluation, so the solver iterates loads and wake to a fixed point
 ///    (such a wake also models `circulation_coupled_wake`).
 template <class W>
-concept wake_model =
-    std::semiregular<typename W::state> &&
+concept wake_model = std::semiregular<typename W::state> &&
     requires(const W& w, typename W::state& st, const typename W::state& cst,
              typename W::workspace& ws, const rotor_snapshot& s, std::span<const vec3> points,
              std::span<vec3> out, double dt, detail::probe_evaluate<typename W::state> eval) {

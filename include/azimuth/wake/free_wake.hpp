@@ -41,8 +41,7 @@ inline std::string removal_bound_reason(double radii) {
          (radii > 1 ? "the part that induces " + azimuth::detail::fmt(100 * (1 - missing)) +
                           " % of the inflow at the disc centre"
                     : std::string("nothing below the disc")) +
-         "; give at least " + azimuth::detail::fmt(min_removal_radii) +
-         " R (0: never remove)";
+         "; give at least " + azimuth::detail::fmt(min_removal_radii) + " R (0: never remove)";
 }
 
 /// Parameters of the free vortex particle wake (docs/free_wake.md).
@@ -363,9 +362,8 @@ class vortex_particles {
           if (j > 0) a.block<3, 1>(r, jl) += leg;
           if (j < n) {
             a.block<3, 1>(r, jr) -= leg;
-            a.block<3, 1>(r, jr) +=
-                vpm::segment_velocity(x, line.qc[j], line.qc[j + 1], 1.0,
-                                      p_.filament_core * s.blades[k].poses[j].width);
+            a.block<3, 1>(r, jr) += vpm::segment_velocity(
+                x, line.qc[j], line.qc[j + 1], 1.0, p_.filament_core * s.blades[k].poses[j].width);
             // shed filament at the back line: Gamma_back - Gamma
             const vec3 back = vpm::segment_velocity(x, bw.back[j], bw.back[j + 1], 1.0,
                                                     0.5 * (bw.core[j] + bw.core[j + 1]));
@@ -429,8 +427,7 @@ class vortex_particles {
     }
     if (p_.removal_distance > 0) {
       const double d2 = sq(p_.removal_distance);
-      st.field.remove_if(
-          [&](std::size_t i) { return st.field.position(i).squaredNorm() > d2; });
+      st.field.remove_if([&](std::size_t i) { return st.field.position(i).squaredNorm() > d2; });
     }
     st.field.compact();
     guard(st, step);

@@ -147,12 +147,12 @@ struct frozen_params {
 
 /// What a frozen inflow carries from step to step (the wake's `state`, a value).
 struct frozen_state {
-  double lambda_0 = 0;  ///< mean induced inflow ratio [-], positive down
-  double target = 0;    ///< momentum value lambda_0 relaxes toward (last thrust read) [-]
-  double kx = 0;        ///< longitudinal gradient of the law [-]
-  double ky = 0;        ///< lateral gradient of the law [-]
-  double ct = 0;        ///< thrust coefficient last read [-]
-  double mu = 0;        ///< advance ratio last read [-]
+  double lambda_0 = 0;   ///< mean induced inflow ratio [-], positive down
+  double target = 0;     ///< momentum value lambda_0 relaxes toward (last thrust read) [-]
+  double kx = 0;         ///< longitudinal gradient of the law [-]
+  double ky = 0;         ///< lateral gradient of the law [-]
+  double ct = 0;         ///< thrust coefficient last read [-]
+  double mu = 0;         ///< advance ratio last read [-]
   double lambda_fs = 0;  ///< freestream inflow ratio last read, positive down [-]
   double chi = 0;        ///< wake skew angle [rad]
   double psi_wind = 0;   ///< azimuth of the in-plane wind in H [rad]
@@ -323,8 +323,7 @@ class frozen {
     double f = 1.0;
     if (params_.tip_loss) f *= prandtl_tip_factor(st.blades, x, st.lambda(), params_.loss_floor);
     if (params_.root_loss)
-      f *= prandtl_root_factor(st.blades, x, params_.root_cutout, st.lambda(),
-                               params_.loss_floor);
+      f *= prandtl_root_factor(st.blades, x, params_.root_cutout, st.lambda(), params_.loss_floor);
     return std::max(f, params_.loss_floor);
   }
 

@@ -56,17 +56,23 @@ struct linear_inflow {
 /// A law fixed at compile time names itself with a static `name`; a law chosen at run time
 /// (any_inflow_law) with a member function `name()`. `inflow_law_name(l)` reads either.
 template <class L>
-concept inflow_law = std::copy_constructible<L> &&
-    (requires { { L::name } -> std::convertible_to<std::string_view>; } ||
-     requires(const L& l) { { l.name() } -> std::convertible_to<std::string_view>; }) &&
-    requires(const L& l, const skew_state& s) {
+concept inflow_law = std::copy_constructible<L> &&(
+                         requires {
+                           { L::name } -> std::convertible_to<std::string_view>;
+                         } ||
+                         requires(const L& l) {
+                           { l.name() } -> std::convertible_to<std::string_view>;
+                         }) &&
+                     requires(const L& l, const skew_state& s) {
   { l.coefficients(s) } -> std::same_as<linear_inflow>;
 };
 
 /// The name of a law (its static `name`, or its `name()`).
 template <inflow_law L>
 std::string_view inflow_law_name(const L& l) {
-  if constexpr (requires { { l.name() } -> std::convertible_to<std::string_view>; })
+  if constexpr (requires {
+                  { l.name() } -> std::convertible_to<std::string_view>;
+                })
     return l.name();
   else
     return L::name;
@@ -166,8 +172,8 @@ class any_inflow_law {
   any_inflow_law() : law_(drees{}) {}
   /// Holds the law l (implicit: any of the built-in laws converts).
   template <class L>
-  requires std::is_constructible_v<variant, L>
-  any_inflow_law(L l) : law_(std::move(l)) {}  // NOLINT(google-explicit-constructor)
+  requires std::is_constructible_v<variant, L> any_inflow_law(L l)
+      : law_(std::move(l)) {}  // NOLINT(google-explicit-constructor)
 
   /// The name of the law held.
   std::string_view name() const {
@@ -188,7 +194,8 @@ class any_inflow_law {
             ? (void)(out = any_inflow_law(std::variant_alternative_t<I, variant>{}))
             : (void)0),
        ...);
-    }(std::make_index_sequence<std::variant_size_v<variant>>{});
+    }
+    (std::make_index_sequence<std::variant_size_v<variant>>{});
     return out;
   }
   /// Names of the built-in laws.

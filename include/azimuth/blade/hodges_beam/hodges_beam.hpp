@@ -12,9 +12,9 @@
 #include <type_traits>
 #include <vector>
 
-#include "azimuth/detail/config.hpp"
 #include "azimuth/blade/hodges_beam/detail/system.hpp"
 #include "azimuth/blade/hodges_beam/model.hpp"
+#include "azimuth/detail/config.hpp"
 
 namespace azimuth::detail::beam {
 struct beam_access;  // the modal analysis (hodges_beam/modal.hpp) reaches the solver's internals

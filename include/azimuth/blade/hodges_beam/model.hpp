@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "azimuth/detail/config.hpp"
 #include "azimuth/core/error.hpp"
 #include "azimuth/core/types.hpp"
+#include "azimuth/detail/config.hpp"
 
 namespace azimuth::blade {
 

@@ -3,9 +3,9 @@
 
 #include <array>
 
-#include "azimuth/detail/config.hpp"
 #include "azimuth/blade/hodges_beam/detail/rotation.hpp"
 #include "azimuth/blade/hodges_beam/model.hpp"
+#include "azimuth/detail/config.hpp"
 
 /// Notation (docs/theory_beam.md): a = the rotating frame every vector is written in, b = the
 /// undeformed section axes (C0 = C^ab at the element midpoint), B = the deformed ones

@@ -8,9 +8,9 @@
 #include <array>
 #include <vector>
 
-#include "azimuth/detail/config.hpp"
 #include "azimuth/blade/hodges_beam/detail/kernels.hpp"
 #include "azimuth/blade/hodges_beam/detail/reference_line.hpp"
+#include "azimuth/detail/config.hpp"
 
 namespace azimuth::detail::beam {
 
