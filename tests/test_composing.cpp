@@ -12,6 +12,10 @@
 
 using namespace azimuth;
 
+// The snippets are docs/composing.md's code blocks as they are (composing_doc_in_sync):
+// hand-aligned comments, not reformatted.
+// clang-format off
+
 namespace {
 // The snippets name data/23573.cld relative to the source directory.
 struct in_source_dir {
@@ -24,26 +28,26 @@ TEST_CASE("composing.md: the rigid hinged blade with a frozen inflow law", "[com
   // 1. the blade: planform, hub, mass, hinges
   blade::rigid_hinged_params p;
   p.planform.radius = 0.8321;
-  p.planform.root_cutout = 0.16;  // at or outboard of the lag hinge
-  p.planform.chord = 0.0582;      // a number is a constant radial distribution
+  p.planform.root_cutout = 0.16;   // at or outboard of the lag hinge
+  p.planform.chord = 0.0582;       // a number is a constant radial distribution
   p.planform.twist = geometry::radial_function::linear(0.16, 0.0, 0.8321, deg_to_rad(-9.14));
   p.planform.stations = 24;
   p.hub.flap_hinge_offset = p.hub.lag_hinge_offset = 0.0191;
   p.mass_per_length = 0.2;
   p.mass_start = 0.16;
-  p.flap_first_moment = 0.06789;  // measured S_beta [kg m] replaces the integrated one
-  p.flap_inertia = 0.03351;       // measured I_beta [kg m^2]
-  p.lag.damper = 0.54;            // [N m s/rad], 25% of critical
-  blade::rigid_hinged blade(p);   // validates, throws parameter_error naming the member
+  p.flap_first_moment = 0.06789;   // measured S_beta [kg m] replaces the integrated one
+  p.flap_inertia = 0.03351;        // measured I_beta [kg m^2]
+  p.lag.damper = 0.54;             // [N m s/rad], 25% of critical
+  blade::rigid_hinged blade(p);    // validates, throws parameter_error naming the member
 
   // 2. the airfoil
-  airfoil::table foil(airfoil::read_cld("data/23573.cld"));  // file_error with file:line
+  airfoil::table foil(airfoil::read_cld("data/23573.cld"));   // file_error with file:line
 
   // 3. controls, flight condition, settings
   controls c;
   c.collective = deg_to_rad(8.0);  // at 0.75 R by default
   c.b1_cyclic = deg_to_rad(-0.73);
-  c.omega = 164.8;  // required: NaN until set, validate() says so
+  c.omega = 164.8;                 // required: NaN until set, validate() says so
   flight_condition f;
   f.speed = 10.97;
   f.shaft_tilt = deg_to_rad(-1.35);
@@ -94,16 +98,16 @@ TEST_CASE("composing.md: the rigid hinged blade in the free vortex particle wake
   f.density = 1.255;
   f.speed_of_sound = 338.6;
   solver_settings s;
-  s.steps_per_revolution = 18;  // 20 deg per step (10 deg is the converged setting)
+  s.steps_per_revolution = 18;     // 20 deg per step (10 deg is the converged setting)
 
   wake::vortex_particles_params wp;
-  wp.particles_per_step = 2;         // two sub-rows per step
+  wp.particles_per_step = 2;       // two sub-rows per step
   wp.removal_distance = 3 * 0.8321;  // [m]: particles beyond 3 R are removed (>= 1.5 R)
   // the Winckelmans-Leonard kernel, float particles, the treecode above its crossover
-  rotor_solver solver(blade::rigid_hinged(p), wake::vortex_particles<>(wp), foil, integrate::rk4{},
-                      4, c, f, s);
+  rotor_solver solver(blade::rigid_hinged(p), wake::vortex_particles<>(wp), foil,
+                      integrate::rk4{}, 4, c, f, s);
   trim_options t;
-  t.max_revolutions = 2;  // a short run; a free wake needs 10-30 revolutions
+  t.max_revolutions = 2;           // a short run; a free wake needs 10-30 revolutions
   t.min_revolutions = 2;
   blade::quasi_static_start(solver, t);
   const trim_result r = run_to_periodic(solver, t);
@@ -125,14 +129,14 @@ TEST_CASE("composing.md: the elastic blade with a frozen inflow", "[composing]")
   e.root = blade::blade_root::hinged;  // or clamped (hingeless)
   e.root_offset = 0.0191;              // the hinges (or the clamp) [m]
   e.elements = 8;
-  e.section.ei2 = 30;   // flap bending [N m^2]; each a number or a radial table
-  e.section.ei3 = 300;  // lag bending
+  e.section.ei2 = 30;                  // flap bending [N m^2]; each a number or a radial table
+  e.section.ei3 = 300;                 // lag bending
   e.section.gj = 20;
   e.section.ea = e.section.ga2 = e.section.ga3 = 5e6;
-  e.section.mass_per_length = 0.2;         // [kg/m]
+  e.section.mass_per_length = 0.2;     // [kg/m]
   e.section.inertia = {6e-5, 1e-6, 6e-5};  // [kg m] about the section axes 1, 2, 3
-  e.lag.damper = 0.54;                     // at the lag hinge [N m s/rad]
-  e.omega = 164.8;                         // the beam's nominal speed (its scales)
+  e.lag.damper = 0.54;                 // at the lag hinge [N m s/rad]
+  e.omega = 164.8;                     // the beam's nominal speed (its scales)
   controls c;
   c.collective = deg_to_rad(8.0);
   c.omega = 164.8;
@@ -147,8 +151,7 @@ TEST_CASE("composing.md: the elastic blade with a frozen inflow", "[composing]")
   trim_options t;
   t.max_revolutions = 2;
   t.min_revolutions = 2;
-  const trim_result r =
-      run_to_periodic(solver, t);  // no quasi-static start: the beam starts at rest
+  const trim_result r = run_to_periodic(solver, t);  // no quasi-static start: the beam starts at rest
   std::printf("tip flap %.5f R\n", r.last.find("tip_flap")->h.mean);
   CHECK(r.revolutions == 2);
   CHECK(std::abs(r.last.find("tip_flap")->h.mean) < 0.1);
@@ -164,7 +167,7 @@ TEST_CASE("composing.md: the elastic blade in the free wake", "[composing]") {
   e.planform.stations = 8;
   e.root_offset = 0.0191;
   e.elements = 6;
-  e.stiffness_scale = 100;  // a stiff blade, for a short example
+  e.stiffness_scale = 100;             // a stiff blade, for a short example
   e.section.mass_per_length = 0.2;
   e.section.inertia = {6e-5, 1e-6, 6e-5};
   e.lag.damper = 0.54;
@@ -185,3 +188,4 @@ TEST_CASE("composing.md: the elastic blade in the free wake", "[composing]") {
   std::printf("%zu particles\n", solver.wake_state().field.size());
   CHECK(solver.wake_state().field.size() > 100);
 }
+// clang-format on

@@ -10,6 +10,10 @@
 
 using namespace azimuth;
 
+// The snippets are docs/composing.md's code blocks as they are (composing_doc_in_sync):
+// hand-aligned comments, not reformatted.
+// clang-format off
+
 TEST_CASE("composing.md: the case layer, any blade, any wake, one runner", "[composing]") {
   std::filesystem::current_path(AZIMUTH_SOURCE_DIR);
   rotor_case k;
@@ -22,7 +26,7 @@ TEST_CASE("composing.md: the case layer, any blade, any wake, one runner", "[com
   p.hub.flap_hinge_offset = p.hub.lag_hinge_offset = 0.0191;
   p.mass_per_length = 0.2;
   p.lag.damper = 0.54;
-  k.blade.params = p;  // or a blade::elastic_blade_params
+  k.blade.params = p;                    // or a blade::elastic_blade_params
   k.airfoil = airfoil::radial_distribution<>(airfoil::table(airfoil::read_cld("data/23573.cld")));
   k.control.collective = deg_to_rad(8.0);
   k.control.omega = 164.8;
@@ -46,3 +50,4 @@ TEST_CASE("composing.md: the case layer, any blade, any wake, one runner", "[com
   CHECK(r.trim.last.ct_over_sigma == Approx(0.07).margin(2e-5));
   CHECK(std::filesystem::exists(o.restart_to));
 }
+// clang-format on
