@@ -83,7 +83,8 @@ target_link_libraries(azimuth_examples_common INTERFACE azimuth::azimuth)
 #  - the Hodges beam's non-template functions (src/beam/): its users see declarations only
 #    (AZIMUTH_BEAM_SEPARATE_COMPILATION, include/azimuth/detail/config.hpp);
 #  - the case layer's runner, run_rotor_case with its six solver stacks (src/case/run.cpp,
-#    AZIMUTH_CASE_SEPARATE_COMPILATION);
+#    AZIMUTH_CASE_SEPARATE_COMPILATION), and with toml++ the rotor case reader
+#    (src/case/reader.cpp, AZIMUTH_CASE_READER_SEPARATE_COMPILATION);
 #  - with AZIMUTH_DISPATCH, the particle kernels (src/vpm/: the kernels of kernels.hpp, float and
 #    double, velocity and gradient, direct sum and treecode) for the baseline and for each
 #    instruction set of AZIMUTH_DISPATCH_ISAS, chosen at run time by CPUID; its users' calls of
@@ -111,7 +112,8 @@ if(AZIMUTH_COMPILED)
                            src/beam/modal.cpp src/beam/modal_dense.cpp src/beam/modal_arnoldi.cpp
                            src/beam/modal_eigen.cpp)
   if(TARGET tomlplusplus::tomlplusplus)
-    list(APPEND azimuth_beam_sources src/beam/beam_case.cpp)
+    # and the rotor case reader (io::read_rotor_case), compiled once
+    list(APPEND azimuth_beam_sources src/beam/beam_case.cpp src/case/reader.cpp)
   endif()
   # the case layer's runner (run_rotor_case: the six solver stacks), compiled once
   list(APPEND azimuth_beam_sources src/case/run.cpp)
@@ -204,6 +206,7 @@ if(AZIMUTH_COMPILED)
     target_link_libraries(${lib} PUBLIC azimuth::azimuth PRIVATE $<BUILD_INTERFACE:azimuth_warnings>)
     if(TARGET tomlplusplus::tomlplusplus)
       target_link_libraries(${lib} PUBLIC tomlplusplus::tomlplusplus)
+      target_compile_definitions(${lib} PUBLIC AZIMUTH_CASE_READER_SEPARATE_COMPILATION)
     endif()
     target_compile_definitions(${lib} PUBLIC AZIMUTH_BEAM_SEPARATE_COMPILATION
                                               AZIMUTH_CASE_SEPARATE_COMPILATION)

@@ -73,8 +73,12 @@ endif()
 # in the rotor) and the beam tests with a clamped root. Together about 150 s of compile time and
 # 55 s of run time there.
 # The case layer's composing snippet (test_composing_case: the six stacks of the runner again):
-# test_rotor_cases and test_restart run the runner under the sanitizers.
+# test_rotor_cases and test_restart run the runner under the sanitizers. The solver snippets of
+# docs/composing.md (test_composing: the rigid and elastic blades in frozen and free wakes, 31 s of
+# compile and 21 s of run time there): test_rotor_solver, test_elastic_blade, test_free_wake_wing
+# and test_restart run those stacks under the sanitizers.
 set(azimuth_sanitizer_skip test_harris_validation test_harris_regression test_composing_case
+                           test_composing
                            test_flapping_closed_form test_flapping_harmonic_balance test_full_trim
                            test_hingeless_rotor)
 include(CheckCXXCompilerFlag)
@@ -105,7 +109,10 @@ foreach(src IN LISTS azimuth_test_sources)
   azimuth_test_setup(${name})
   if(azimuth_needs_toml)
     target_link_libraries(${name} PRIVATE tomlplusplus::tomlplusplus)
-  elseif(AZIMUTH_TEST_PCH AND NOT name IN_LIST azimuth_header_only_tests)
+  endif()
+  # the rotor case reader is compiled in azimuth::compiled: its tests take the precompiled header
+  if(AZIMUTH_TEST_PCH AND NOT name IN_LIST azimuth_header_only_tests
+     AND azimuth_beam_case EQUAL -1)
     target_precompile_headers(${name} REUSE_FROM azimuth_test_pch)
   endif()
   # [long] test cases (Catch2 tag) take tens of seconds under the sanitizers and repeat code paths

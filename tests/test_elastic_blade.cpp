@@ -91,8 +91,16 @@ TEST_CASE("Elastic blade at rest: observables and poses of the undeformed blade"
   }
 }
 
+// Under the sanitizers the next test is left out ([long]): the sprung, preconed test after it
+// flies the same stiff beam and rigid blade at collective:4, through the same code and the spring.
+#if AZIMUTH_ASAN
+#define AZIMUTH_LONG_UNDER_SANITIZERS "[long]"
+#else
+#define AZIMUTH_LONG_UNDER_SANITIZERS ""
+#endif
+
 TEST_CASE("Stiff articulated elastic blades reproduce the rigid hinged blades (Harris rotor)",
-          "[elastic_blade][harris]") {
+          "[elastic_blade][harris]" AZIMUTH_LONG_UNDER_SANITIZERS) {
   // Collective-sweep points flown at the measured collective (no trim), frozen Drees inflow: the
   // beam with every stiffness x 100 against the rigid blade with the same S_beta, I_beta and lag
   // damper (issue 10: within 0.05 deg on beta0, a1, b1; all points: docs/elastic_blade.md).
@@ -100,11 +108,7 @@ TEST_CASE("Stiff articulated elastic blades reproduce the rigid hinged blades (H
   const airfoil::table foil(airfoil::read_cld(data + "/23573.cld"));
   const auto cases = harris::read_conditions(data + "/harris_conditions.csv");
   const harris::run_settings rs = rigid_settings(), rb = stiff_beam_settings();
-#if AZIMUTH_ASAN
-  const int points[] = {4};  // under the sanitizers one point: the three took 38 s there
-#else
   const int points[] = {1, 4, 6};
-#endif
   for (int index : points) {
     const auto& c = *std::find_if(cases.begin(), cases.end(), [&](const auto& x) {
       return x.sweep == "collective" && x.index == index;

@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include "azimuth/airfoil/cld.hpp"
 #include "azimuth/io/rotor_case_reader.hpp"
 
 using namespace azimuth;

@@ -11,6 +11,7 @@
 
 #include <unistd.h>
 
+#include "azimuth/airfoil/cld.hpp"
 #include "azimuth/case/run.hpp"
 #include "azimuth/io/csv.hpp"
 #include "azimuth/io/rotor_case_reader.hpp"

@@ -55,6 +55,21 @@
 #define AZIMUTH_CASE_DECLARATION_ONLY 0
 #endif
 
+// AZIMUTH_CASE_READER_SEPARATE_COMPILATION (defined by azimuth::compiled for its users when it
+// was built with toml++): the rotor case reader, io::read_rotor_case (io/rotor_case_reader.hpp),
+// is declared only and compiled once, in src/case/reader.cpp; its users do not compile toml++.
+#if defined(AZIMUTH_CASE_READER_SEPARATE_COMPILATION) && \
+    !defined(AZIMUTH_CASE_READER_IMPLEMENTATION)
+#define AZIMUTH_CASE_READER_DECLARATION_ONLY 1
+#else
+#define AZIMUTH_CASE_READER_DECLARATION_ONLY 0
+#endif
+#if defined(AZIMUTH_CASE_READER_SEPARATE_COMPILATION)
+#define AZIMUTH_CASE_READER_DECL
+#else
+#define AZIMUTH_CASE_READER_DECL inline
+#endif
+
 // AZIMUTH_VPM_DISPATCH (defined by azimuth::compiled for its users when the particle kernels are
 // precompiled per instruction set): the shipped kernels' sums go to the variant chosen at run
 // time (wake/vortex_particles/dispatch.hpp).
