@@ -107,9 +107,8 @@ set(azimuth_compiled_built OFF)
 set(azimuth_dispatch_built OFF)
 if(AZIMUTH_COMPILED)
   set(azimuth_compiled_built ON)
-  set(azimuth_beam_sources src/beam/model.cpp src/beam/line.cpp src/beam/kernels.cpp
-                           src/beam/assembly.cpp src/beam/lu.cpp src/beam/solve.cpp
-                           src/beam/modal.cpp src/beam/modal_dense.cpp src/beam/modal_arnoldi.cpp
+  # four units: parsing the beam's headers is most of a unit's cost (src/beam/model.cpp)
+  set(azimuth_beam_sources src/beam/model.cpp src/beam/solve.cpp src/beam/modal.cpp
                            src/beam/modal_eigen.cpp)
   if(TARGET tomlplusplus::tomlplusplus)
     # and the rotor case reader (io::read_rotor_case), compiled once

@@ -2,16 +2,39 @@
 # scripts/test builds them, the binary the figures in docs/ come from), not by default.
 find_package(benchmark REQUIRED)
 file(GLOB azimuth_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM azimuth_bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/beam.cpp)
-foreach(src IN LISTS azimuth_bench_sources)
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
+list(REMOVE_ITEM azimuth_bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/beam.cpp
+                 ${CMAKE_CURRENT_SOURCE_DIR}/pch_host.cpp)
+function(azimuth_bench_setup target)
   # azimuth::compiled: the precompiled particle kernels, chosen at run time (in a build without
   # AZIMUTH_NATIVE the benchmarks' own code is SSE2; rows *_local/ time the header's code compiled
   # here)
-  target_link_libraries(${name} PRIVATE azimuth::openmp azimuth_examples_common azimuth::compiled
-                                        azimuth_warnings azimuth_native benchmark::benchmark)
-  target_compile_definitions(${name} PRIVATE AZIMUTH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  target_link_libraries(${target} PRIVATE azimuth::openmp azimuth_examples_common
+                        azimuth::compiled azimuth_warnings azimuth_native benchmark::benchmark)
+  target_compile_definitions(${target} PRIVATE AZIMUTH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endfunction()
+# The benchmarks' precompiled header: the third-party headers (Google Benchmark, Boost.Odeint's
+# steppers, the standard library and, without AZIMUTH_NATIVE, Eigen and xsimd), parsed once.
+# Under -march=native GCC 12 does not keep in a precompiled header the pragmas of
+# azimuth/detail/intrinsics.hpp that silence its false -Wuninitialized of AVX-512 (bug 105593):
+# the headers that parse the x86 intrinsics are left out there.
+set(azimuth_bench_pch_headers <benchmark/benchmark.h>
+  <boost/numeric/odeint/integrate/integrate_adaptive.hpp>
+  <boost/numeric/odeint/stepper/euler.hpp> <boost/numeric/odeint/stepper/generation.hpp>
+  <boost/numeric/odeint/stepper/runge_kutta4.hpp>
+  <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp> <algorithm> <chrono> <cmath> <map>
+  <random> <string> <tuple> <vector>)
+if(NOT AZIMUTH_NATIVE)
+  list(APPEND azimuth_bench_pch_headers <Eigen/Dense> <Eigen/Eigenvalues> <Eigen/SparseLU>
+       <xsimd/xsimd.hpp>)
+endif()
+add_library(azimuth_bench_pch OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/pch_host.cpp)
+azimuth_bench_setup(azimuth_bench_pch)
+target_precompile_headers(azimuth_bench_pch PRIVATE ${azimuth_bench_pch_headers})
+foreach(src IN LISTS azimuth_bench_sources)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  azimuth_bench_setup(${name})
+  target_precompile_headers(${name} REUSE_FROM azimuth_bench_pch)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   # the compile options the benchmark gets, usage requirements included, for the check below
   file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${name}_compile_options.txt

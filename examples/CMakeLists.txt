@@ -14,25 +14,49 @@ endif()
 # the build tree they fall back to the source tree's data/ (azimuth_examples/data_dir.hpp).
 file(RELATIVE_PATH azimuth_data_relative ${CMAKE_INSTALL_FULL_BINDIR}
      ${CMAKE_INSTALL_FULL_DATADIR}/azimuth/data)
-foreach(name IN LISTS azimuth_drivers)
-  add_executable(${name} ${name}/main.cpp)
+# What every driver gets (and the precompiled header below, whose flags must be the drivers').
+function(azimuth_driver_setup target)
   # the Hodges beam compiled once, for this ISA (top-level CMakeLists.txt)
-  target_link_libraries(${name} PRIVATE azimuth::openmp azimuth_examples_common azimuth::beam_native
-                                        azimuth_warnings azimuth_native_examples CLI11::CLI11)
-  if(AZIMUTH_SMOKE_EXAMPLES)
-    target_compile_options(${name} PRIVATE -O1)
+  target_link_libraries(${target} PRIVATE azimuth::openmp azimuth_examples_common
+                        azimuth::beam_native azimuth_warnings azimuth_native_examples CLI11::CLI11)
+  if(tomlplusplus_FOUND)
+    target_link_libraries(${target} PRIVATE tomlplusplus::tomlplusplus)
   endif()
-  target_compile_definitions(${name} PRIVATE
+  if(AZIMUTH_SMOKE_EXAMPLES)
+    target_compile_options(${target} PRIVATE -O1)
+  endif()
+  target_compile_definitions(${target} PRIVATE
     AZIMUTH_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     AZIMUTH_INSTALL_DATA_RELATIVE="${azimuth_data_relative}")
+endfunction()
+# The drivers' precompiled header: the third-party headers (CLI11, Boost.Odeint's steppers, the
+# standard library and, for drivers built without -march, Eigen with its sparse LU and
+# eigensolvers and xsimd) parsed once for the six drivers, not once each; no azimuth header (a
+# driver sees of the library what it includes). Under -march=native (AZIMUTH_NATIVE_EXAMPLES)
+# GCC 12 does not keep in a precompiled header the pragmas of azimuth/detail/intrinsics.hpp that
+# silence its false -Wuninitialized of AVX-512 (bug 105593): the headers that parse the x86
+# intrinsics are left out there.
+set(azimuth_driver_pch_headers <CLI/CLI.hpp>
+  <boost/numeric/odeint/integrate/integrate_adaptive.hpp>
+  <boost/numeric/odeint/stepper/euler.hpp> <boost/numeric/odeint/stepper/generation.hpp>
+  <boost/numeric/odeint/stepper/runge_kutta4.hpp>
+  <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp> <algorithm> <array> <chrono> <cmath>
+  <cstdio> <filesystem> <functional> <map> <optional> <span> <string> <variant> <vector>)
+if(NOT (AZIMUTH_NATIVE AND AZIMUTH_NATIVE_EXAMPLES))
+  list(APPEND azimuth_driver_pch_headers <Eigen/Dense> <Eigen/Eigenvalues> <Eigen/SparseLU>
+       <xsimd/xsimd.hpp>)
+endif()
+add_library(azimuth_driver_pch OBJECT common/pch_host.cpp)
+azimuth_driver_setup(azimuth_driver_pch)
+target_precompile_headers(azimuth_driver_pch PRIVATE ${azimuth_driver_pch_headers})
+foreach(name IN LISTS azimuth_drivers)
+  add_executable(${name} ${name}/main.cpp)
+  azimuth_driver_setup(${name})
+  target_precompile_headers(${name} REUSE_FROM azimuth_driver_pch)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
 if(TARGET rotor)
-  target_link_libraries(rotor PRIVATE tomlplusplus::tomlplusplus)
   install(DIRECTORY rotor/cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/azimuth/cases)
-endif()
-if(TARGET beam)
-  target_link_libraries(beam PRIVATE tomlplusplus::tomlplusplus)
 endif()
 install(TARGETS ${azimuth_drivers} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

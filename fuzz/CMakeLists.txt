@@ -21,7 +21,14 @@ function(azimuth_add_fuzz_target name source)
   cmake_parse_arguments(F "" "" "SEEDS;GLOB" ${ARGN})
   set(target fuzz_${name})
   add_executable(${target} ${source})
-  target_link_libraries(${target} PRIVATE azimuth::azimuth azimuth_warnings)
+  # The mutation driver's targets link the readers compiled once in azimuth::compiled (the rotor
+  # and beam case readers are compiled there, instrumented like the rest of this build); libFuzzer
+  # needs the reader's code in its own, coverage-instrumented unit: header-only.
+  if(AZIMUTH_FUZZ_ENGINE STREQUAL "libfuzzer")
+    target_link_libraries(${target} PRIVATE azimuth::azimuth azimuth_warnings)
+  else()
+    target_link_libraries(${target} PRIVATE azimuth::compiled azimuth_warnings)
+  endif()
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   # the seed corpus: one directory per target in the build tree

@@ -2,7 +2,8 @@
 # find_package(azimuth CONFIG): azimuth::azimuth without OpenMP (no -fopenmp, no OpenMP looked
 # for); (2) the openmp component and azimuth::openmp; (3) the compiled component and
 # azimuth::compiled; (4) build the consumer with add_subdirectory(azimuth), which must not pull in
-# azimuth's tests, examples or benchmarks.
+# azimuth's tests, examples or benchmarks. Only (1) includes the umbrella header (every installed
+# header compiles); the others include what their program uses (consumer/main.cpp).
 set(prefix ${CMAKE_CURRENT_BINARY_DIR}/install)
 add_test(NAME packaging_install
          COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${prefix})
@@ -20,7 +21,7 @@ add_test(NAME packaging_find_package
                                   ${CMAKE_CURRENT_BINARY_DIR}/consumer_find_package
                  --build-generator ${CMAKE_GENERATOR}
                  --build-options -DCMAKE_PREFIX_PATH=${prefix} -DCONSUMER_MODE=find_package
-                                 -DCMAKE_BUILD_TYPE=Release
+                                 -DCONSUMER_UMBRELLA=ON -DCMAKE_BUILD_TYPE=Release
                  --test-command consumer)
 set_tests_properties(packaging_find_package PROPERTIES FIXTURES_REQUIRED azimuth_installed)
 

@@ -1,6 +1,20 @@
 // Consumer of the azimuth package: composes a rotor solver and checks a hover case against
 // momentum theory (the induced inflow of the frozen wake must be sqrt(CT/2)).
+// CONSUMER_UMBRELLA: the whole library through its umbrella header (every installed header must
+// compile from the install: the find_package consumer); otherwise only the headers the program
+// uses, as a research code would (the README and add_subdirectory consumers, which check the
+// install and the vendoring, not the header set: the umbrella's case layer is most of a
+// consumer's compile time).
+#if defined(CONSUMER_UMBRELLA)
 #include <azimuth/azimuth.hpp>
+#else
+#include <azimuth/airfoil/thin_airfoil.hpp>
+#include <azimuth/blade/rigid_hinged.hpp>
+#include <azimuth/control/trim.hpp>
+#include <azimuth/integrate/odeint.hpp>
+#include <azimuth/solver/rotor_solver.hpp>
+#include <azimuth/wake/frozen.hpp>
+#endif
 
 // azimuth::azimuth is serial: linking it must not compile the consumer with -fopenmp
 #ifdef _OPENMP

@@ -145,10 +145,95 @@ struct descent_scratch {
   }
 };
 
-/// The evaluation of one call: sources (sorted, packed), targets (sorted), trees, moments.
+/// Writes a target leaf's results: the near field's kernel sums (called by near_direct for every
+/// target i with its block's sums) plus the leaf's far field, evaluated per batch of double lanes
+/// from its local expansion when the leaf has one.
+template <bool Grad, class S, class A>
+struct leaf_emitter {
+  using batchd = xsimd::batch<double>;
+  static constexpr std::size_t WD = batchd::size;
+  const far_tables& tab;
+  const octree_node& a;
+  const S *tx, *ty, *tz;      // sorted targets
+  const std::uint32_t* perm;  // sorted -> caller's index
+  induced_view<A> out;
+  const double *useries, *gseries;  // the leaf's velocity and gradient series
+  batchd* mono_batch;
+  bool has_local;
+  alignas(64) double far[12][WD] = {};
+  std::size_t far_base = std::size_t(-1);
+
+  double far_at(std::size_t i, std::size_t q) {
+    if (!has_local) return 0.0;
+    const std::size_t base = a.begin + (i - a.begin) / WD * WD;
+    if (base != far_base) {
+      alignas(64) double zs[3][WD];
+      for (std::size_t l = 0; l < WD; ++l) {
+        const std::size_t k = std::min<std::size_t>(base + l, a.end - 1);
+        zs[0][l] = double(tx[k]) - a.centre[0];
+        zs[1][l] = double(ty[k]) - a.centre[1];
+        zs[2][l] = double(tz[k]) - a.centre[2];
+      }
+      const batchd z[3] = {batchd::load_aligned(zs[0]), batchd::load_aligned(zs[1]),
+                           batchd::load_aligned(zs[2])};
+      batchd res[12];
+      l2p_simd(tab, useries, gseries, z, Grad, res, mono_batch);
+      for (std::size_t c = 0; c < (Grad ? 12u : 3u); ++c) res[c].store_aligned(far[c]);
+      far_base = base;
+    }
+    return far[q][i - base];
+  }
+
+  template <class Sums>
+  void operator()(std::size_t i, const Sums& sum, std::size_t l) {
+    const double kpi = -1.0 / (4.0 * std::numbers::pi);
+    const std::size_t o = perm[i];
+    out.u[o] = A(kpi * sum[0][l] + far_at(i, 0));
+    out.v[o] = A(kpi * sum[1][l] + far_at(i, 1));
+    out.w[o] = A(kpi * sum[2][l] + far_at(i, 2));
+    if constexpr (Grad) {
+      // grad_im = k (2 sum df c_i r_m + f eps_imk alpha_k), trace-free zz
+      const double ax = sum[3][l], ay = sum[4][l], az = sum[5][l];
+      const double eps[9] = {0, az, -ay, -az, 0, ax, ay, -ax, 0};
+      for (int q = 0; q < 8; ++q)
+        out.grad[std::size_t(q)][o] =
+            A(kpi * (2.0 * sum[6 + q][l] + eps[q]) + far_at(i, 3 + std::size_t(q)));
+      out.grad[8][o] = A(kpi * (-2.0 * (sum[6][l] + sum[10][l]) + eps[8]) + far_at(i, 11));
+    }
+  }
+};
+
+/// What of a treecode evaluation depends on the kernel, as plain functions: its name, the
+/// sources' precomputation, the far field's distance ratio (far_field_rho) and a leaf's near
+/// field (near_direct). The rest (trees, upward pass, descent, M2L, L2P: induce_tree_run) does
+/// not, and is compiled once per scalar, instruction set and (Grad, Sym), not once per kernel.
+template <bool Grad, bool Sym, simd_tuning Tn, class S, class A>
+struct tree_kernel_hooks {
+  std::string_view name;
+  void (*precompute)(source_pack<S>&);
+  double (*rho)(double tolerance);
+  void (*near)(const source_pack<S>&, const S* tx, const S* ty, const S* tz, const S* ts2,
+               std::size_t t0, std::size_t t1, const source_range* ranges, std::size_t nr,
+               bool self, leaf_emitter<Grad, S, A>& emit);
+};
+
+template <class Kernel, class S>
+void precompute_pack(source_pack<S>& pack) {
+  pack.template precompute<Kernel>();
+}
+
 template <class Kernel, bool Grad, bool Sym, simd_tuning Tn, class S, class A>
+void near_leaf(const source_pack<S>& src, const S* tx, const S* ty, const S* tz, const S* ts2,
+               std::size_t t0, std::size_t t1, const source_range* ranges, std::size_t nr,
+               bool self, leaf_emitter<Grad, S, A>& emit) {
+  near_direct<Kernel, Grad, Sym, Tn>(src, tx, ty, tz, ts2, t0, t1, ranges, nr, self, emit);
+}
+
+/// The evaluation of one call: sources (sorted, packed), targets (sorted), trees, moments.
+template <bool Grad, bool Sym, simd_tuning Tn, class S, class A>
 struct tree_evaluation {
   using batchd = xsimd::batch<double>;
+  const tree_kernel_hooks<Grad, Sym, Tn, S, A>& kernel;
   const tree_settings& set;
   tree_buffers<S>& buf;
   const octree& st;  // source tree
@@ -279,49 +364,18 @@ struct tree_evaluation {
       }
     }
     if (has_local) velocity_series(tab, local, sc.useries.data(), sc.gseries.data());
-    const auto& perm = tt.permutation();
-    const double kpi = -1.0 / (4.0 * std::numbers::pi);
-    // far field per batch of W double lanes, filled lazily per target
-    constexpr std::size_t WD = batchd::size;
-    alignas(64) double far[12][WD];
-    std::size_t far_base = std::size_t(-1);
-    auto far_at = [&](std::size_t i, std::size_t q) -> double {
-      if (!has_local) return 0.0;
-      const std::size_t base = a.begin + (i - a.begin) / WD * WD;
-      if (base != far_base) {
-        alignas(64) double zs[3][WD];
-        for (std::size_t l = 0; l < WD; ++l) {
-          const std::size_t k = std::min<std::size_t>(base + l, a.end - 1);
-          zs[0][l] = double(tx[k]) - a.centre[0];
-          zs[1][l] = double(ty[k]) - a.centre[1];
-          zs[2][l] = double(tz[k]) - a.centre[2];
-        }
-        const batchd z[3] = {batchd::load_aligned(zs[0]), batchd::load_aligned(zs[1]),
-                             batchd::load_aligned(zs[2])};
-        batchd res[12];
-        l2p_simd(tab, sc.useries.data(), sc.gseries.data(), z, Grad, res, sc.mono_batch.data());
-        for (std::size_t c = 0; c < (Grad ? 12u : 3u); ++c) res[c].store_aligned(far[c]);
-        far_base = base;
-      }
-      return far[q][i - base];
-    };
-    auto emit = [&](std::size_t i, const auto& sum, std::size_t l) {
-      const std::size_t o = perm[i];
-      out.u[o] = A(kpi * sum[0][l] + far_at(i, 0));
-      out.v[o] = A(kpi * sum[1][l] + far_at(i, 1));
-      out.w[o] = A(kpi * sum[2][l] + far_at(i, 2));
-      if constexpr (Grad) {
-        // grad_im = k (2 sum df c_i r_m + f eps_imk alpha_k), trace-free zz
-        const double ax = sum[3][l], ay = sum[4][l], az = sum[5][l];
-        const double eps[9] = {0, az, -ay, -az, 0, ax, ay, -ax, 0};
-        for (int q = 0; q < 8; ++q)
-          out.grad[std::size_t(q)][o] =
-              A(kpi * (2.0 * sum[6 + q][l] + eps[q]) + far_at(i, 3 + std::size_t(q)));
-        out.grad[8][o] = A(kpi * (-2.0 * (sum[6][l] + sum[10][l]) + eps[8]) + far_at(i, 11));
-      }
-    };
-    near_direct<Kernel, Grad, Sym, Tn>(buf.pack, tx, ty, tz, ts2, a.begin, a.end, rg.data(),
-                                       rg.size(), self, emit);
+    leaf_emitter<Grad, S, A> emit{tab,
+                                  a,
+                                  tx,
+                                  ty,
+                                  tz,
+                                  tt.permutation().data(),
+                                  out,
+                                  sc.useries.data(),
+                                  sc.gseries.data(),
+                                  sc.mono_batch.data(),
+                                  has_local};
+    kernel.near(buf.pack, tx, ty, tz, ts2, a.begin, a.end, rg.data(), rg.size(), self, emit);
   }
 
   /// Descent of target node ia with its candidates and its parent's local expansion.
@@ -357,9 +411,10 @@ struct tree_evaluation {
 /// Morton order, runs the upward pass (P2M at the leaves, M2M by depth), the top of the descent
 /// serially down to a frontier of subtrees (independent of the thread count) and the subtrees
 /// in parallel (dynamic schedule), each by one thread in a fixed order.
-template <class Kernel, bool Grad, bool Sym, simd_tuning Tn, class S, class A>
-void induce_tree_impl(const source_view<S>& src, const target_view<S>& tgt, induced_view<A> out,
-                      bool self, int threads, const tree_settings& set, tree_buffers<S>& buf) {
+template <bool Grad, bool Sym, simd_tuning Tn, class S, class A>
+void induce_tree_run(const source_view<S>& src, const target_view<S>& tgt, induced_view<A> out,
+                     bool self, int threads, const tree_settings& set, tree_buffers<S>& buf,
+                     const tree_kernel_hooks<Grad, Sym, Tn, S, A>& kernel) {
   using clock = std::chrono::steady_clock;
   auto since = [](clock::time_point t) {
     return std::chrono::duration<double>(clock::now() - t).count();
@@ -378,7 +433,7 @@ void induce_tree_impl(const source_view<S>& src, const target_view<S>& tgt, indu
   const octree& st = buf.sources;
   const octree& tt = self ? buf.sources : buf.targets;
   buf.pack.assign(src, st.permutation().data(), threads);
-  buf.pack.template precompute<Kernel>();
+  kernel.precompute(buf.pack);
   const S *tx = buf.pack.x, *ty = buf.pack.y, *tz = buf.pack.z, *ts2 = buf.pack.s2;
   if (!self) {
     const std::size_t m = tgt.n;
@@ -484,11 +539,11 @@ void induce_tree_impl(const source_view<S>& src, const target_view<S>& tgt, indu
   }
   stats.upward_s = since(t_up);
   const auto t_down = clock::now();
-  tree_evaluation<Kernel, Grad, Sym, Tn, S, A> ev{set, buf, st,   tt,      tab, tx, ty,
-                                                  tz,  ts2, self, threads, out, 0.0};
-  if (buf.rho_kernel != Kernel::name || buf.rho_tol != set.regularization_tolerance) {
-    buf.rho_c = far_field_rho<Kernel>(set.regularization_tolerance);
-    buf.rho_kernel = Kernel::name;
+  tree_evaluation<Grad, Sym, Tn, S, A> ev{kernel, set, buf, st,   tt,      tab, tx,
+                                          ty,     tz,  ts2, self, threads, out, 0.0};
+  if (buf.rho_kernel != kernel.name || buf.rho_tol != set.regularization_tolerance) {
+    buf.rho_c = kernel.rho(set.regularization_tolerance);
+    buf.rho_kernel = kernel.name;
     buf.rho_tol = set.regularization_tolerance;
   }
   ev.rho_c = buf.rho_c;
@@ -570,6 +625,17 @@ void induce_tree_impl(const source_view<S>& src, const target_view<S>& tgt, indu
   stats.target_nodes = tt.nodes().size();
   stats.source_leaves = st.leaves().size();
   stats.target_leaves = tt.leaves().size();
+}
+
+/// Treecode evaluation of src on tgt with Kernel (see induce_tree): induce_tree_run with the
+/// kernel's hooks.
+template <class Kernel, bool Grad, bool Sym, simd_tuning Tn, class S, class A>
+void induce_tree_impl(const source_view<S>& src, const target_view<S>& tgt, induced_view<A> out,
+                      bool self, int threads, const tree_settings& set, tree_buffers<S>& buf) {
+  static constexpr tree_kernel_hooks<Grad, Sym, Tn, S, A> hooks{
+      Kernel::name, &precompute_pack<Kernel, S>, &far_field_rho<Kernel>,
+      &near_leaf<Kernel, Grad, Sym, Tn, S, A>};
+  induce_tree_run(src, tgt, out, self, threads, set, buf, hooks);
 }
 
 }  // namespace detail

@@ -1,0 +1,1 @@
+// Builds the benchmarks' precompiled header (bench/CMakeLists.txt, azimuth_bench_pch); no code.

@@ -1,2 +1,0 @@
-// One translation unit of the separately compiled Hodges beam (AZIMUTH_BEAM_SEPARATE_COMPILATION).
-#include "azimuth/blade/hodges_beam/detail/modal_arnoldi.hxx"
