@@ -48,8 +48,9 @@ function(azimuth_test_setup target)
     AZIMUTH_CASES_DIR="${PROJECT_SOURCE_DIR}/examples/rotor/cases")
 endfunction()
 
-# One precompiled header for the tests of the same flags (not those with toml++, whose usage
-# requirements add definitions, nor the instruction-set variants): the third-party headers the
+# One precompiled header for the tests of the same flags (not the instruction-set variants, nor,
+# in a header-only build, the tests that read beam cases: toml++'s usage requirements add
+# definitions): the third-party headers the
 # tests and the library use (Catch2, Eigen with its sparse LU and eigensolvers, xsimd,
 # Boost.Odeint's steppers, the standard library), parsed once per build instead of once per test.
 # No azimuth header is in it: a test sees of the library exactly what it includes (a precompiled
@@ -113,9 +114,10 @@ foreach(src IN LISTS azimuth_test_sources)
   if(azimuth_needs_toml)
     target_link_libraries(${name} PRIVATE tomlplusplus::tomlplusplus)
   endif()
-  # the rotor case reader is compiled in azimuth::compiled: its tests take the precompiled header
+  # the rotor and beam case readers are compiled in azimuth::compiled (which carries toml++'s
+  # definitions to every test): their tests take the precompiled header too
   if(AZIMUTH_TEST_PCH AND NOT name IN_LIST azimuth_header_only_tests
-     AND azimuth_beam_case EQUAL -1)
+     AND (azimuth_compiled_built OR azimuth_beam_case EQUAL -1))
     target_precompile_headers(${name} REUSE_FROM azimuth_test_pch)
   endif()
   # [long] test cases (Catch2 tag) take tens of seconds under the sanitizers and repeat code paths
@@ -125,6 +127,19 @@ foreach(src IN LISTS azimuth_test_sources)
     add_test(NAME ${name} COMMAND ${name} "~[avx2]")  # (it has no [long] cases)
   else()
     add_test(NAME ${name} COMMAND ${name} ${azimuth_test_args})
+  endif()
+endforeach()
+
+# The longest tests start first (ctest orders by COST where it has no timings of its own, as on a
+# fresh clone): the run's tail is then not one long test started last. Seconds, roughly, as
+# measured in scripts/test's Release run.
+foreach(t test_harris_regression:50 test_elastic_blade:25 test_rotor_solver:20
+          test_beam_transient:12 test_vpm_kernels:12 test_rotor_cases:10)
+  string(REPLACE ":" ";" t "${t}")
+  list(GET t 0 name)
+  list(GET t 1 cost)
+  if(TEST ${name})
+    set_tests_properties(${name} PROPERTIES COST ${cost})
   endif()
 endforeach()
 

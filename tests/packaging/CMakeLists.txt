@@ -23,7 +23,8 @@ add_test(NAME packaging_find_package
                  --build-options -DCMAKE_PREFIX_PATH=${prefix} -DCONSUMER_MODE=find_package
                                  -DCONSUMER_UMBRELLA=ON -DCMAKE_BUILD_TYPE=Release
                  --test-command consumer)
-set_tests_properties(packaging_find_package PROPERTIES FIXTURES_REQUIRED azimuth_installed)
+set_tests_properties(packaging_find_package PROPERTIES FIXTURES_REQUIRED azimuth_installed
+                     COST 40)
 
 if(OpenMP_CXX_FOUND)
   add_test(NAME packaging_find_package_openmp
@@ -72,7 +73,8 @@ add_test(NAME packaging_readme_consumer
                  --build-options -DCMAKE_PREFIX_PATH=${readme_prefix} -DCONSUMER_MODE=find_package
                                  -DCMAKE_BUILD_TYPE=Release
                  --test-command consumer)
-set_tests_properties(packaging_readme_consumer PROPERTIES FIXTURES_REQUIRED azimuth_readme_installed)
+set_tests_properties(packaging_readme_consumer PROPERTIES FIXTURES_REQUIRED azimuth_readme_installed
+                     COST 20)
 
 add_test(NAME packaging_add_subdirectory
          COMMAND ${CMAKE_CTEST_COMMAND}
