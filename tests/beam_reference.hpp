@@ -14,7 +14,7 @@ namespace beam_reference {
 /// its cells (the header row included, the |---| separator skipped). Cells like "inf" are kept
 /// as text.
 inline std::vector<std::vector<std::string>> table(const std::string& heading) {
-  std::ifstream in(std::string(AZIMUTH_DATA_DIR) + "/beam_benchmarks.md");
+  std::ifstream in(std::string(AZIMUTH_DATA_DIR "/beam_benchmarks.md"));
   if (!in) throw std::runtime_error("cannot open data/beam_benchmarks.md");
   std::string line;
   bool found = false;

@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string data_dir = AZIMUTH_DATA_DIR;
-const std::string test_dir = std::string(AZIMUTH_TEST_DIR) + "/data/airfoil";
+const std::string test_dir = std::string(AZIMUTH_TEST_DIR "/data/airfoil");
 
 // A scratch directory unique to this process.
 fs::path scratch(const std::string& name) {

@@ -31,7 +31,7 @@ struct csv_grid {
 };
 
 csv_grid read_csv_reference() {
-  std::ifstream in(std::string(AZIMUTH_DATA_DIR) + "/V23010-1.58.csv");
+  std::ifstream in(std::string(AZIMUTH_DATA_DIR "/V23010-1.58.csv"));
   REQUIRE(in.good());
   std::string line;
   std::getline(in, line);
@@ -93,7 +93,7 @@ double mach_interp(const csv_grid& g, const std::vector<double>& v, std::size_t 
 }
 
 const table& v23010() {
-  static const table t(read_cld(std::string(AZIMUTH_DATA_DIR) + "/23573.cld"));
+  static const table t(read_cld(std::string(AZIMUTH_DATA_DIR "/23573.cld")));
   return t;
 }
 
@@ -149,7 +149,7 @@ TEST_CASE("table: linear along alpha at a fixed node Mach number") {
 
 TEST_CASE("table: the first and last breakpoints return the node values") {
   const csv_grid g = read_csv_reference();
-  table strict(read_cld(std::string(AZIMUTH_DATA_DIR) + "/23573.cld"), extrapolation_mode::error);
+  table strict(read_cld(std::string(AZIMUTH_DATA_DIR "/23573.cld")), extrapolation_mode::error);
   const table& viterna = v23010();
   const double hi = deg_to_rad(20.0), lo = deg_to_rad(-20.0);
   const std::size_t last = g.na() - 1;
@@ -342,7 +342,7 @@ TEST_CASE("table: reverse flow is the airfoil seen backwards") {
 
 TEST_CASE("table: lift scale multiplies CL, NaN propagates") {
   const csv_grid g = read_csv_reference();
-  const table scaled(read_cld(std::string(AZIMUTH_DATA_DIR) + "/23573.cld"),
+  const table scaled(read_cld(std::string(AZIMUTH_DATA_DIR "/23573.cld")),
                      extrapolation_mode::viterna, 1.1);
   for (std::size_t i = 0; i < g.na(); ++i) {
     const auto c = scaled.coefficients(deg_to_rad(g.alpha_deg[i]), 0.2);

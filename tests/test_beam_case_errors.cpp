@@ -7,7 +7,7 @@ using namespace azimuth;
 
 namespace {
 
-const std::string bad = std::string(AZIMUTH_TEST_DIR) + "/data/beam/";
+const std::string bad = std::string(AZIMUTH_TEST_DIR "/data/beam/");
 
 // Reads, builds and runs a case as the driver does; returns the file_error it throws.
 file_error error_of(const std::string& name) {

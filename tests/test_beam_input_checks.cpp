@@ -15,7 +15,7 @@ using namespace azimuth::blade;
 
 namespace {
 
-const std::string cases = std::string(AZIMUTH_SOURCE_DIR) + "/examples/beam/cases/";
+const std::string cases = std::string(AZIMUTH_SOURCE_DIR "/examples/beam/cases/");
 
 // The elastica cantilever (L = EI = 1, EA = GA = 1e6, 8 elements) with `extra` TOML appended.
 const std::string cantilever = R"(analysis = "static"

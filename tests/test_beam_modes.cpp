@@ -11,7 +11,7 @@ using namespace azimuth::blade;
 
 namespace {
 
-const std::string cases = std::string(AZIMUTH_SOURCE_DIR) + "/examples/beam/cases/";
+const std::string cases = std::string(AZIMUTH_SOURCE_DIR "/examples/beam/cases/");
 
 enum class kind { flap, lag, other };
 

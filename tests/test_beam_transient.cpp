@@ -12,7 +12,7 @@ using namespace azimuth::blade;
 
 namespace {
 
-const std::string cases = std::string(AZIMUTH_SOURCE_DIR) + "/examples/beam/cases/";
+const std::string cases = std::string(AZIMUTH_SOURCE_DIR "/examples/beam/cases/");
 
 // max |KE + SE - W - E0| over a history.
 double energy_drift(const std::vector<io::beam_sample>& h) {

@@ -17,7 +17,7 @@ using namespace azimuth;
 namespace {
 
 const std::string data = AZIMUTH_DATA_DIR;
-const std::string regression = std::string(AZIMUTH_TEST_DIR) + "/data/regression/";
+const std::string regression = std::string(AZIMUTH_TEST_DIR "/data/regression/");
 
 // Runs every point of the reference file `reference` (harris driver CSV columns: sweep, case,
 // beta0_deg, a1_deg, b1_deg) with the settings `rs` and returns the largest difference [deg].

@@ -36,7 +36,7 @@ sweep_errors collective_sweep(const airfoil::table& foil, wake_kind law) {
 
 TEST_CASE("Harris: uniform inflow under-predicts b1, linear (Drees) inflow recovers most of it",
           "[validation][harris]") {
-  const airfoil::table foil(airfoil::read_cld(std::string(AZIMUTH_DATA_DIR) + "/23573.cld"));
+  const airfoil::table foil(airfoil::read_cld(std::string(AZIMUTH_DATA_DIR "/23573.cld")));
   const auto uni = collective_sweep(foil, wake_kind::uniform);
   const auto drees = collective_sweep(foil, wake_kind::drees);
   INFO("uniform RMS beta0 " << uni.beta0 << " a1 " << uni.a1 << " b1 " << uni.b1);
