@@ -3,6 +3,6 @@
 // one each: parsing the beam's headers (Eigen's sparse LU and eigensolvers) is most of a unit's
 // cost (docs/building.md: the compile-time budget).
 #include "azimuth/blade/hodges_beam/detail/model.hxx"
-#include "azimuth/blade/hodges_beam/detail/hodges_beam_model.hxx"
 #include "azimuth/blade/hodges_beam/detail/hodges_beam_line.hxx"
+#include "azimuth/blade/hodges_beam/detail/hodges_beam_model.hxx"
 #include "azimuth/blade/hodges_beam/detail/kernels.hxx"
