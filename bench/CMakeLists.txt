@@ -1,5 +1,5 @@
 # Google Benchmark micro-benchmarks (Release). -march=native comes with AZIMUTH_NATIVE=ON (as
-# scripts/test builds them, the binary the figures in docs/ come from), not by default.
+# scripts/bench builds them, the binaries the figures in docs/ come from), not by default.
 find_package(benchmark REQUIRED)
 file(GLOB azimuth_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM azimuth_bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/beam.cpp

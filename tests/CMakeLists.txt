@@ -50,9 +50,9 @@ endfunction()
 
 # One precompiled header for the tests of the same flags (not the instruction-set variants, nor,
 # in a header-only build, the tests that read beam cases: toml++'s usage requirements add
-# definitions): the third-party headers the
-# tests and the library use (Catch2, Eigen with its sparse LU and eigensolvers, xsimd,
-# Boost.Odeint's steppers, the standard library), parsed once per build instead of once per test.
+# definitions): the third-party headers the tests and the library use (Catch2, Eigen with its
+# sparse LU and eigensolvers, xsimd, Boost.Odeint's steppers, the standard library), parsed once
+# per build instead of once per test.
 # No azimuth header is in it: a test sees of the library exactly what it includes (a precompiled
 # rotor solver had made `detail` ambiguous in a test that uses namespace azimuth::blade). The
 # tests take no -march: under -march=native, GCC 12 does not keep in a precompiled header the
