@@ -217,11 +217,13 @@ struct tree_kernel_hooks {
                bool self, leaf_emitter<Grad, S, A>& emit);
 };
 
+/// tree_kernel_hooks::precompute of Kernel: the sources' kernel-specific precomputation.
 template <class Kernel, class S>
 void precompute_pack(source_pack<S>& pack) {
   pack.template precompute<Kernel>();
 }
 
+/// tree_kernel_hooks::near of Kernel: a target leaf's near field against its source ranges.
 template <class Kernel, bool Grad, bool Sym, simd_tuning Tn, class S, class A>
 void near_leaf(const source_pack<S>& src, const S* tx, const S* ty, const S* tz, const S* ts2,
                std::size_t t0, std::size_t t1, const source_range* ranges, std::size_t nr,
