@@ -301,6 +301,27 @@ if(AZIMUTH_HEADER_ONLY AND (AZIMUTH_COMPILED OR AZIMUTH_BUILD_TESTS OR AZIMUTH_B
   message(FATAL_ERROR "AZIMUTH_HEADER_ONLY builds nothing: leave AZIMUTH_COMPILED, "
                       "AZIMUTH_BUILD_TESTS, AZIMUTH_BUILD_EXAMPLES and AZIMUTH_BUILD_BENCH off")
 endif()
+# azimuth_precompile_third_party(<target> <native> [header...]): the precompiled header of our
+# tests, drivers and benchmarks: the given headers (Catch2, CLI11, Google Benchmark), then the
+# third-party headers the library uses (Boost.Odeint's steppers, the standard library and, for a
+# target built without -march=native, Eigen with its sparse LU and eigensolvers and xsimd),
+# parsed once per build instead of once per unit. No azimuth header: a unit sees of the library
+# what it includes (a precompiled rotor solver had made `detail` ambiguous in a test that uses
+# namespace azimuth::blade). Under -march=native GCC 12 does not keep in a precompiled header the
+# pragmas of azimuth/detail/intrinsics.hpp that silence its false -Wuninitialized of AVX-512 (bug
+# 105593; it broke the native benchmarks): the headers that parse the x86 intrinsics stay out.
+function(azimuth_precompile_third_party target native)
+  set(headers ${ARGN} <boost/numeric/odeint/integrate/integrate_adaptive.hpp>
+      <boost/numeric/odeint/stepper/euler.hpp> <boost/numeric/odeint/stepper/generation.hpp>
+      <boost/numeric/odeint/stepper/runge_kutta4.hpp>
+      <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp> <algorithm> <array> <chrono>
+      <cmath> <cstdio> <filesystem> <functional> <map> <optional> <random> <span> <sstream>
+      <string> <tuple> <variant> <vector>)
+  if(NOT native)
+    list(APPEND headers <Eigen/Dense> <Eigen/Eigenvalues> <Eigen/SparseLU> <xsimd/xsimd.hpp>)
+  endif()
+  target_precompile_headers(${target} PRIVATE ${headers})
+endfunction()
 if(AZIMUTH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -12,24 +12,11 @@ function(azimuth_bench_setup target)
                         azimuth::compiled azimuth_warnings azimuth_native benchmark::benchmark)
   target_compile_definitions(${target} PRIVATE AZIMUTH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endfunction()
-# The benchmarks' precompiled header: the third-party headers (Google Benchmark, Boost.Odeint's
-# steppers, the standard library and, without AZIMUTH_NATIVE, Eigen and xsimd), parsed once.
-# Under -march=native GCC 12 does not keep in a precompiled header the pragmas of
-# azimuth/detail/intrinsics.hpp that silence its false -Wuninitialized of AVX-512 (bug 105593):
-# the headers that parse the x86 intrinsics are left out there.
-set(azimuth_bench_pch_headers <benchmark/benchmark.h>
-  <boost/numeric/odeint/integrate/integrate_adaptive.hpp>
-  <boost/numeric/odeint/stepper/euler.hpp> <boost/numeric/odeint/stepper/generation.hpp>
-  <boost/numeric/odeint/stepper/runge_kutta4.hpp>
-  <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp> <algorithm> <chrono> <cmath> <map>
-  <random> <string> <tuple> <vector>)
-if(NOT AZIMUTH_NATIVE)
-  list(APPEND azimuth_bench_pch_headers <Eigen/Dense> <Eigen/Eigenvalues> <Eigen/SparseLU>
-       <xsimd/xsimd.hpp>)
-endif()
+# The benchmarks' precompiled header: Google Benchmark and the library's third-party headers
+# (top-level CMakeLists.txt, azimuth_precompile_third_party), parsed once.
 add_library(azimuth_bench_pch OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/pch_host.cpp)
 azimuth_bench_setup(azimuth_bench_pch)
-target_precompile_headers(azimuth_bench_pch PRIVATE ${azimuth_bench_pch_headers})
+azimuth_precompile_third_party(azimuth_bench_pch ${AZIMUTH_NATIVE} <benchmark/benchmark.h>)
 foreach(src IN LISTS azimuth_bench_sources)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})

@@ -29,26 +29,15 @@ function(azimuth_driver_setup target)
     AZIMUTH_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     AZIMUTH_INSTALL_DATA_RELATIVE="${azimuth_data_relative}")
 endfunction()
-# The drivers' precompiled header: the third-party headers (CLI11, Boost.Odeint's steppers, the
-# standard library and, for drivers built without -march, Eigen with its sparse LU and
-# eigensolvers and xsimd) parsed once for the six drivers, not once each; no azimuth header (a
-# driver sees of the library what it includes). Under -march=native (AZIMUTH_NATIVE_EXAMPLES)
-# GCC 12 does not keep in a precompiled header the pragmas of azimuth/detail/intrinsics.hpp that
-# silence its false -Wuninitialized of AVX-512 (bug 105593): the headers that parse the x86
-# intrinsics are left out there.
-set(azimuth_driver_pch_headers <CLI/CLI.hpp>
-  <boost/numeric/odeint/integrate/integrate_adaptive.hpp>
-  <boost/numeric/odeint/stepper/euler.hpp> <boost/numeric/odeint/stepper/generation.hpp>
-  <boost/numeric/odeint/stepper/runge_kutta4.hpp>
-  <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp> <algorithm> <array> <chrono> <cmath>
-  <cstdio> <filesystem> <functional> <map> <optional> <span> <string> <variant> <vector>)
-if(NOT (AZIMUTH_NATIVE AND AZIMUTH_NATIVE_EXAMPLES))
-  list(APPEND azimuth_driver_pch_headers <Eigen/Dense> <Eigen/Eigenvalues> <Eigen/SparseLU>
-       <xsimd/xsimd.hpp>)
-endif()
+# The drivers' precompiled header: CLI11 and the library's third-party headers (top-level
+# CMakeLists.txt, azimuth_precompile_third_party), parsed once for the six drivers.
 add_library(azimuth_driver_pch OBJECT common/pch_host.cpp)
 azimuth_driver_setup(azimuth_driver_pch)
-target_precompile_headers(azimuth_driver_pch PRIVATE ${azimuth_driver_pch_headers})
+set(azimuth_drivers_native OFF)
+if(AZIMUTH_NATIVE AND AZIMUTH_NATIVE_EXAMPLES)
+  set(azimuth_drivers_native ON)
+endif()
+azimuth_precompile_third_party(azimuth_driver_pch ${azimuth_drivers_native} <CLI/CLI.hpp>)
 foreach(name IN LISTS azimuth_drivers)
   add_executable(${name} ${name}/main.cpp)
   azimuth_driver_setup(${name})

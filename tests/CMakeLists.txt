@@ -50,24 +50,13 @@ endfunction()
 
 # One precompiled header for the tests of the same flags (not the instruction-set variants, nor,
 # in a header-only build, the tests that read beam cases: toml++'s usage requirements add
-# definitions): the third-party headers the tests and the library use (Catch2, Eigen with its
-# sparse LU and eigensolvers, xsimd, Boost.Odeint's steppers, the standard library), parsed once
-# per build instead of once per test.
-# No azimuth header is in it: a test sees of the library exactly what it includes (a precompiled
-# rotor solver had made `detail` ambiguous in a test that uses namespace azimuth::blade). The
-# tests take no -march: under -march=native, GCC 12 does not keep in a precompiled header the
-# pragmas of azimuth/detail/intrinsics.hpp that silence its false -Wuninitialized of AVX-512.
+# definitions): Catch2 and the library's third-party headers (top-level CMakeLists.txt,
+# azimuth_precompile_third_party; the tests take no -march).
 set(AZIMUTH_TEST_PCH ON CACHE BOOL "Precompiled header for the tests")
 if(AZIMUTH_TEST_PCH)
   add_library(azimuth_test_pch OBJECT pch_host.cpp)
   azimuth_test_setup(azimuth_test_pch)
-  target_precompile_headers(azimuth_test_pch PRIVATE
-    <catch2/catch.hpp> <Eigen/Dense> <Eigen/Eigenvalues> <Eigen/SparseLU> <xsimd/xsimd.hpp>
-    <boost/numeric/odeint/integrate/integrate_adaptive.hpp>
-    <boost/numeric/odeint/stepper/euler.hpp> <boost/numeric/odeint/stepper/generation.hpp>
-    <boost/numeric/odeint/stepper/runge_kutta4.hpp>
-    <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp> <algorithm> <array> <cmath>
-    <functional> <map> <optional> <random> <span> <sstream> <string> <vector>)
+  azimuth_precompile_third_party(azimuth_test_pch OFF <catch2/catch.hpp>)
 endif()
 # Tests left out of the sanitizer build: physics validations whose code runs under the
 # sanitizers in other tests. The rigid hinged blade with frozen inflow (17 Harris points, the
